@@ -1,0 +1,250 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* bogaz mesh module: strait geometry, quality triangle meshes, nodal fields, HDF5 form, point location. */
+#ifndef BOGAZ_MESH_H
+#define BOGAZ_MESH_H
+
+#include <petscsys.h>
+#include <hdf5.h>
+
+#if defined(__cplusplus)
+extern "C" {
+#endif
+
+/* ------------------------------------------------------------------------------------- */
+/* Boundary tags. Every boundary edge of a mesh carries one of these.                     */
+/* ------------------------------------------------------------------------------------- */
+typedef enum {
+  BOGAZ_BC_WALL       = 1, /* coast or closed mouth: slip wall */
+  BOGAZ_BC_OPEN_NORTH = 2, /* open boundary at the north (Black Sea) end */
+  BOGAZ_BC_OPEN_SOUTH = 3  /* open boundary at the south (Marmara) end */
+} BogazBoundaryTag;
+
+/* Name of a tag ("wall", "open-north", "open-south"), NULL for an invalid tag. */
+const char *BogazBoundaryTagName(PetscInt tag);
+
+/* ------------------------------------------------------------------------------------- */
+/* Polygons with holes in projected metres.                                              */
+/* ------------------------------------------------------------------------------------- */
+/* Ring 0 is the outer boundary (stored counter-clockwise), rings 1.. are holes (clockwise).
+   Rings are open: the edge from the last vertex back to the first is implied.
+   tag[i] is the boundary tag of the edge from vertex i to the next vertex of its ring. */
+typedef struct {
+  PetscInt   nring;
+  PetscInt  *ring_start; /* nring+1 offsets into the vertex arrays */
+  PetscReal *xy;         /* 2 per vertex, m */
+  PetscInt  *tag;        /* 1 per vertex */
+} BogazPolygon;
+
+/* Allocate a polygon with the given ring sizes (vertices per ring, not repeating the first);
+   every tag set to BOGAZ_BC_WALL. Not collective. */
+PetscErrorCode BogazPolygonCreate(PetscInt nring, const PetscInt ring_size[], BogazPolygon **poly);
+PetscErrorCode BogazPolygonDestroy(BogazPolygon **poly);
+/* Check a polygon for meshing: at least 3 distinct vertices per ring, finite coordinates,
+   no repeated consecutive vertices, non-zero area, no self- or mutual intersection of rings,
+   holes inside the outer ring. Orients the outer ring CCW and holes CW (permuting tags with
+   the vertices). Errors name the ring and vertex. Not collective. */
+PetscErrorCode BogazPolygonValidate(BogazPolygon *poly);
+/* Signed area (m^2) of the water: outer ring minus holes. */
+PetscReal BogazPolygonArea(const BogazPolygon *poly);
+
+/* ------------------------------------------------------------------------------------- */
+/* Strait geometry (a data/<strait>/ folder of GeoJSON files, projected to UTM).          */
+/* ------------------------------------------------------------------------------------- */
+typedef struct {
+  char      name[128];
+  PetscInt  n;   /* vertices */
+  PetscReal *xy; /* 2 per vertex, m */
+  PetscInt  index;     /* station/region/checkline index from the file (-1 if absent) */
+  PetscInt  region;    /* checklines: owning region (-1 otherwise) */
+  PetscReal chainage;  /* m along the centreline where given, else NAN */
+} BogazLine;
+
+typedef struct _p_BogazGeometry *BogazGeometry;
+
+/* Read a strait folder (water.geojson, routes.geojson, stations.geojson, regions.geojson,
+   checklines.geojson, manoeuvre_points.geojson, bathymetry.json) and project it to the CRS
+   named in its files (UTM 35N, EPSG:32635, for the Bosphorus). Every file is validated;
+   a missing or malformed file is an error naming the file and the problem. Collective. */
+PetscErrorCode BogazGeometryLoad(MPI_Comm comm, const char *folder, BogazGeometry *geom);
+PetscErrorCode BogazGeometryDestroy(BogazGeometry *geom);
+/* Borrowed views; valid until the geometry is destroyed. */
+PetscErrorCode BogazGeometryGetWater(BogazGeometry geom, const BogazPolygon **water);
+PetscErrorCode BogazGeometryGetStations(BogazGeometry geom, PetscInt *n, const BogazLine **stations);
+PetscErrorCode BogazGeometryGetCheckLines(BogazGeometry geom, PetscInt *n, const BogazLine **lines);
+/* Route by role: "centreline", "northbound", "southbound". Error if absent. */
+PetscErrorCode BogazGeometryGetRoute(BogazGeometry geom, const char role[], const BogazLine **route);
+PetscErrorCode BogazGeometryGetManoeuvrePoints(BogazGeometry geom, PetscInt *n, const BogazLine **points);
+/* Region polygons (index 0..n-1, south to north) and their names. */
+PetscErrorCode BogazGeometryGetRegions(BogazGeometry geom, PetscInt *n, const BogazPolygon *const **regions,
+                                       const char *const **names);
+/* The CRS of the projected coordinates, e.g. "EPSG:32635". */
+PetscErrorCode BogazGeometryGetCRS(BogazGeometry geom, const char **crs);
+/* Project a projected (x, y) back to (lon, lat) in degrees, for output. Not collective. */
+PetscErrorCode BogazGeometryToLonLat(BogazGeometry geom, PetscInt n, const PetscReal xy[], PetscReal lonlat[]);
+/* Width (m) of the cross-section of the water perpendicular to the centreline at chainage s (m). */
+PetscErrorCode BogazGeometryWidth(BogazGeometry geom, PetscReal s, PetscReal *width);
+/* Chainage (m) of (x, y) projected on the centreline, and the signed offset (m, positive to the
+   left of the south-to-north centreline, i.e. towards the west/European shore). */
+PetscErrorCode BogazGeometryChainage(BogazGeometry geom, PetscReal x, PetscReal y, PetscReal *s, PetscReal *offset);
+/* One-line description of the depth model ("analytic depth model ..."). */
+PetscErrorCode BogazGeometryGetBathymetryLabel(BogazGeometry geom, const char **label);
+
+/* ------------------------------------------------------------------------------------- */
+/* Meshes                                                                                */
+/* ------------------------------------------------------------------------------------- */
+typedef struct _p_BogazMesh *BogazMesh;
+
+/* Target element size (m) as a function of position; must be > 0. */
+typedef PetscReal (*BogazSizeFn)(PetscReal x, PetscReal y, void *ctx);
+
+typedef struct {
+  PetscReal   min_angle_deg;   /* Delaunay refinement angle bound; <= 20.7 guarantees termination */
+  PetscReal   size;            /* uniform size bound (m) if size_fn is NULL; 0 = none */
+  BogazSizeFn size_fn;         /* spatially varying size bound, evaluated at triangle centroids */
+  void       *size_ctx;
+  PetscInt    lloyd_iterations; /* 0 = no Lloyd smoothing */
+  PetscInt    max_vertices;     /* refuse to exceed this many vertices (0 = 20 million) */
+} BogazMeshParams;
+
+/* Defaults: 20.7 deg, no size bound, no smoothing. */
+PetscErrorCode BogazMeshParamsDefault(BogazMeshParams *p);
+
+/* Constrained Delaunay triangulation of a validated polygon with Delaunay refinement (CGAL).
+   Boundary edges inherit the tag of the input edge they lie on. Triangles are counter-
+   clockwise; boundary edges run with the water on their left. Collective (every rank builds
+   the same mesh). Errors from CGAL come back with CGAL's message. */
+PetscErrorCode BogazMeshCreateFromPolygon(MPI_Comm comm, const BogazPolygon *poly, const BogazMeshParams *params,
+                                          BogazMesh *mesh);
+/* Build a mesh from given arrays (copied); used by readers and tests. Validates like the reader. */
+PetscErrorCode BogazMeshCreateFromArrays(MPI_Comm comm, PetscInt nv, const PetscReal xy[], PetscInt nt,
+                                         const PetscInt tri[], PetscInt nb, const PetscInt bedge[],
+                                         const PetscInt btag[], BogazMesh *mesh);
+PetscErrorCode BogazMeshDestroy(BogazMesh *mesh);
+
+/* Sizes and borrowed arrays (valid until the mesh is destroyed). */
+PetscErrorCode BogazMeshGetSizes(BogazMesh mesh, PetscInt *nv, PetscInt *nt, PetscInt *nb);
+PetscErrorCode BogazMeshGetNodes(BogazMesh mesh, const PetscReal **xy);
+PetscErrorCode BogazMeshGetTriangles(BogazMesh mesh, const PetscInt **tri);
+/* Neighbour of triangle t across the edge opposite its local vertex k: nbr[3t+k], -1 on the boundary. */
+PetscErrorCode BogazMeshGetNeighbours(BogazMesh mesh, const PetscInt **nbr);
+PetscErrorCode BogazMeshGetBoundary(BogazMesh mesh, const PetscInt **bedge, const PetscInt **btag);
+/* Unique edges (ne x 2, lower vertex first, sorted) and, per triangle, the edge opposite each
+   local vertex (tedge[3t+k]). The layout of edge-located (P2) fields. */
+PetscErrorCode BogazMeshGetEdges(BogazMesh mesh, PetscInt *ne, const PetscInt **edge, const PetscInt **tedge);
+
+/* Depth (m, positive down) at the nodes; NULL until set. */
+PetscErrorCode BogazMeshSetDepth(BogazMesh mesh, const PetscReal depth[]);
+PetscErrorCode BogazMeshGetDepth(BogazMesh mesh, const PetscReal **depth);
+/* Evaluate the strait's analytic depth model at every node. */
+PetscErrorCode BogazMeshSetDepthFromGeometry(BogazMesh mesh, BogazGeometry geom);
+/* Region index per triangle (-1: no region), from the region polygons (centroid test). */
+PetscErrorCode BogazMeshSetRegionsFromGeometry(BogazMesh mesh, BogazGeometry geom);
+/* Region count, region per triangle (NULL if unset) and region names. */
+PetscErrorCode BogazMeshGetRegions(BogazMesh mesh, PetscInt *nregion, const PetscInt **tregion, const char *const **names);
+
+/* Provenance and CRS strings stored with the mesh (copied). */
+PetscErrorCode BogazMeshSetInfo(BogazMesh mesh, const char crs[], const char provenance[]);
+PetscErrorCode BogazMeshGetInfo(BogazMesh mesh, const char **crs, const char **provenance);
+
+typedef struct {
+  PetscReal area;          /* m^2 */
+  PetscReal min_angle_deg;
+  PetscReal max_angle_deg;
+  PetscReal min_edge, max_edge, mean_edge; /* m */
+} BogazMeshQuality;
+PetscErrorCode BogazMeshGetQuality(BogazMesh mesh, BogazMeshQuality *q);
+
+/* Size function for a strait: resolution (m) in its narrowest cross-section, growing in
+   proportion to the local width, capped at max_size (m). ctx is the geometry. */
+typedef struct {
+  BogazGeometry geom;
+  PetscReal     resolution, max_size, min_width;
+} BogazStraitSize;
+PetscErrorCode BogazStraitSizeSetUp(BogazGeometry geom, PetscReal resolution, PetscReal max_size, BogazStraitSize *ss);
+PetscReal      BogazStraitSizeFn(PetscReal x, PetscReal y, void *ctx);
+
+/* ------------------------------------------------------------------------------------- */
+/* HDF5 form (format "bogaz-mesh", version BOGAZ_MESH_FORMAT_VERSION; see README).        */
+/* ------------------------------------------------------------------------------------- */
+#define BOGAZ_MESH_FORMAT_VERSION 1
+
+/* Write /mesh into an open file (group must not exist). Not collective: call on one rank. */
+PetscErrorCode BogazMeshWriteHDF5(BogazMesh mesh, hid_t file);
+/* Read and validate /mesh from an open file: shapes, index ranges, triangle orientation,
+   finite coordinates and depths, boundary edges and tags. Errors name the dataset. */
+PetscErrorCode BogazMeshReadHDF5(MPI_Comm comm, hid_t file, const char *filename, BogazMesh *mesh);
+/* Whole-file helpers: a mesh file is written to "<path>.tmp-<pid>" and renamed, so an existing
+   file is replaced only by a complete one. An XDMF file "<path minus .h5>.xdmf" is written
+   beside it. Collective; rank 0 writes. */
+PetscErrorCode BogazMeshSave(BogazMesh mesh, const char path[]);
+PetscErrorCode BogazMeshLoad(MPI_Comm comm, const char path[], BogazMesh *mesh);
+
+/* Nodal, edge or cell fields in a group of an open file. */
+typedef enum { BOGAZ_FIELD_NODE = 0, BOGAZ_FIELD_EDGE = 1, BOGAZ_FIELD_CELL = 2 } BogazFieldLocation;
+PetscErrorCode BogazFieldWriteHDF5(BogazMesh mesh, hid_t group, const char name[], BogazFieldLocation loc,
+                                   const PetscReal values[], const char units[]);
+/* Reads a field, checking its length against the mesh and that it is finite. values has
+   room for the field's length (nv, ne or nt). */
+PetscErrorCode BogazFieldReadHDF5(BogazMesh mesh, hid_t group, const char name[], BogazFieldLocation loc,
+                                  PetscReal values[]);
+/* Write an XDMF file (atomically) describing the mesh at h5name (the path as written into the
+   XDMF, normally the HDF5 file's base name) with the node or cell fields listed (paths inside
+   the HDF5 file); the depth and region fields of the mesh are added when present. */
+PetscErrorCode BogazMeshWriteXDMF(BogazMesh mesh, const char xdmf_path[], const char h5name[], PetscInt nfield,
+                                  const char *const field_path[], const char *const field_name[],
+                                  const BogazFieldLocation field_loc[]);
+
+/* Atomic file creation: create "<path>.tmp-<pid>" for writing (HDF5), and later commit it by
+   rename or discard it. */
+PetscErrorCode BogazH5CreateTemp(const char path[], char tmp[], size_t tmplen, hid_t *file);
+PetscErrorCode BogazH5Commit(hid_t *file, const char tmp[], const char path[]);
+PetscErrorCode BogazH5Discard(hid_t *file, const char tmp[]);
+
+/* ------------------------------------------------------------------------------------- */
+/* Point location                                                                         */
+/* ------------------------------------------------------------------------------------- */
+typedef struct _p_BogazLocator *BogazLocator;
+
+/* Build a bucket grid over the mesh (triangles and wall edges). The mesh must outlive it. */
+PetscErrorCode BogazLocatorCreate(BogazMesh mesh, BogazLocator *loc);
+PetscErrorCode BogazLocatorDestroy(BogazLocator *loc);
+/* Containing triangle of (x, y) and its barycentric coordinates, starting a walk at hint
+   (a triangle index, or -1). Returns -1 outside the water. O(1) expected for coherent
+   queries. Pure and thread-safe. */
+PetscInt BogazLocatorFind(BogazLocator loc, PetscReal x, PetscReal y, PetscInt hint, PetscReal bary[3]);
+/* Distance (m) from (x, y) to the nearest wall edge (open boundaries excluded); the nearest
+   point is returned in near[2] if near is not NULL. Pure. */
+PetscReal BogazLocatorWallDistance(BogazLocator loc, PetscReal x, PetscReal y, PetscReal near[2]);
+
+/* Interpolate a field at barycentric coordinates in triangle t: P1 from nodal values, or P2
+   from nodal values plus edge-midpoint values (edge_values may be NULL for P1). Pure. */
+PetscReal BogazMeshInterpolate(BogazMesh mesh, PetscInt t, const PetscReal bary[3], const PetscReal node_values[],
+                               const PetscReal edge_values[]);
+
+/* ------------------------------------------------------------------------------------- */
+/* Command-line support shared by every bogaz tool                                        */
+/* ------------------------------------------------------------------------------------- */
+/* Split argv into the tool's GNU long options (--name[=value], or --name value when longopts says
+   the option takes a value; -h; plain words) and PETSc options (single dash, with the next word
+   as value unless it is an option) for PetscInitialize. Both arrays are calloc'ed, point into
+   argv, and keep argv[0]. Returns non-zero only if out of memory. */
+struct option;
+int BogazToolSplitArgs(int argc, char **argv, const struct option *longopts, int *targc, char ***targv, int *pargc,
+                       char ***pargv);
+/* Install an error handler that prints "<tool>: error: <message>" once instead of PETSc's
+   traceback (full traceback with -bogaz_traceback). Call after PetscInitialize. */
+PetscErrorCode BogazToolInitialize(const char tool[]);
+/* PetscFinalize and the process exit status for an error code (0, or 1..125). */
+int BogazToolFinalize(PetscErrorCode ierr);
+/* Strict number parsing for option values: the whole string must be a finite number
+   (and, for the ranged form, within [lo, hi]). Errors name the option and the value. */
+PetscErrorCode BogazParseReal(const char opt[], const char s[], PetscReal lo, PetscReal hi, PetscReal *v);
+PetscErrorCode BogazParseInt(const char opt[], const char s[], PetscInt lo, PetscInt hi, PetscInt *v);
+/* Comma-separated list of reals; *n in: capacity, out: count. */
+PetscErrorCode BogazParseRealList(const char opt[], const char s[], PetscReal lo, PetscReal hi, PetscInt *n,
+                                  PetscReal v[]);
+
+#if defined(__cplusplus)
+}
+#endif
+#endif

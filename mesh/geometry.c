@@ -1,0 +1,743 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Strait geometry: GeoJSON reader (cJSON), projection (PROJ), centreline chainage, widths, depth model. */
+#include "mesh_impl.h"
+
+#include <cjson/cJSON.h>
+#include <math.h>
+#include <proj.h>
+#include <stdio.h>
+#include <string.h>
+
+struct _p_BogazGeometry {
+  MPI_Comm      comm;
+  char          folder[PETSC_MAX_PATH_LEN];
+  char          name[128];
+  char          crs[64];
+  PJ_CONTEXT   *pjctx;
+  PJ           *pj; /* lon/lat -> projected, normalised to (lon, lat) axis order */
+  BogazPolygon *water;
+  BogazLine     route[3]; /* centreline, northbound, southbound */
+  PetscInt      nstation, ncheck, nmanoeuvre, nregion;
+  BogazLine    *station, *check, *manoeuvre;
+  BogazPolygon **region;
+  char         **region_name;
+  /* centreline measures */
+  PetscReal    *cum;    /* cumulative length at centreline vertices */
+  PetscInt      nwidth; /* width table every width_ds metres of chainage */
+  PetscReal     width_ds, *width;
+  /* analytic depth model */
+  char          depth_label[256];
+  PetscInt      nthalweg;
+  PetscReal    *thalweg; /* pairs (s, depth) */
+  PetscReal     shore_depth;
+};
+
+static const char *route_roles[3] = {"centreline", "northbound", "southbound"};
+
+/* ------------------------------------------------------------ JSON helpers */
+
+static PetscErrorCode ReadJSON(const char folder[], const char file[], cJSON **root)
+{
+  char   path[PETSC_MAX_PATH_LEN];
+  FILE  *fp;
+  long   n;
+  char  *buf;
+  size_t got;
+
+  PetscFunctionBegin;
+  PetscCall(PetscSNPrintf(path, sizeof(path), "%s/%s", folder, file));
+  fp = fopen(path, "rb");
+  PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot open %s", path);
+  fseek(fp, 0, SEEK_END);
+  n = ftell(fp);
+  fseek(fp, 0, SEEK_SET);
+  PetscCheck(n > 0 && n < (1L << 30), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s is empty or too large", path);
+  PetscCall(PetscMalloc1(n + 1, &buf));
+  got = fread(buf, 1, (size_t)n, fp);
+  fclose(fp);
+  PetscCheck(got == (size_t)n, PETSC_COMM_SELF, PETSC_ERR_FILE_READ, "cannot read %s", path);
+  buf[n] = 0;
+  {
+    const char *end = NULL;
+    *root           = cJSON_ParseWithLengthOpts(buf, (size_t)n, &end, 0);
+    if (!*root) {
+      PetscInt line = 1;
+      for (const char *c = buf; end && c < end; c++) line += (*c == '\n');
+      PetscCall(PetscFree(buf));
+      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s is not valid JSON (error near line %" PetscInt_FMT ")", path, line);
+    }
+  }
+  PetscCall(PetscFree(buf));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode FeatureList(cJSON *root, const char file[], cJSON **features)
+{
+  cJSON *type = cJSON_GetObjectItemCaseSensitive(root, "type");
+
+  PetscFunctionBegin;
+  PetscCheck(cJSON_IsString(type) && !strcmp(type->valuestring, "FeatureCollection"), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: not a GeoJSON FeatureCollection", file);
+  *features = cJSON_GetObjectItemCaseSensitive(root, "features");
+  PetscCheck(cJSON_IsArray(*features), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: 'features' is missing or not an array", file);
+  PetscFunctionReturn(0);
+}
+
+static const char *PropString(cJSON *feature, const char key[])
+{
+  cJSON *p = cJSON_GetObjectItemCaseSensitive(feature, "properties"), *v = p ? cJSON_GetObjectItemCaseSensitive(p, key) : NULL;
+  return cJSON_IsString(v) ? v->valuestring : NULL;
+}
+
+static PetscBool PropNumber(cJSON *feature, const char key[], PetscReal *x)
+{
+  cJSON *p = cJSON_GetObjectItemCaseSensitive(feature, "properties"), *v = p ? cJSON_GetObjectItemCaseSensitive(p, key) : NULL;
+  if (!cJSON_IsNumber(v)) return PETSC_FALSE;
+  *x = v->valuedouble;
+  return PETSC_TRUE;
+}
+
+static PetscErrorCode Geometry(cJSON *feature, const char file[], PetscInt k, const char type[], cJSON **coords)
+{
+  cJSON *g = cJSON_GetObjectItemCaseSensitive(feature, "geometry"), *t;
+
+  PetscFunctionBegin;
+  PetscCheck(cJSON_IsObject(g), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: feature %" PetscInt_FMT " has no geometry", file, k);
+  t = cJSON_GetObjectItemCaseSensitive(g, "type");
+  PetscCheck(cJSON_IsString(t) && !strcmp(t->valuestring, type), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: feature %" PetscInt_FMT " should be a %s, found %s", file, k, type, cJSON_IsString(t) ? t->valuestring : "(no type)");
+  *coords = cJSON_GetObjectItemCaseSensitive(g, "coordinates");
+  PetscCheck(cJSON_IsArray(*coords), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: feature %" PetscInt_FMT " has no coordinates array", file, k);
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode GeometryType(cJSON *feature, const char **type)
+{
+  cJSON *g = cJSON_GetObjectItemCaseSensitive(feature, "geometry"), *t = g ? cJSON_GetObjectItemCaseSensitive(g, "type") : NULL;
+
+  PetscFunctionBegin;
+  *type = cJSON_IsString(t) ? t->valuestring : "";
+  PetscFunctionReturn(0);
+}
+
+/* A position [lon, lat] projected to (x, y). */
+static PetscErrorCode Position(BogazGeometry G, cJSON *pos, const char file[], PetscInt k, PetscReal xy[2])
+{
+  cJSON   *a, *b;
+  PJ_COORD c;
+
+  PetscFunctionBegin;
+  PetscCheck(cJSON_IsArray(pos) && cJSON_GetArraySize(pos) >= 2, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: feature %" PetscInt_FMT ": a position is not [lon, lat]", file, k);
+  a = cJSON_GetArrayItem(pos, 0);
+  b = cJSON_GetArrayItem(pos, 1);
+  PetscCheck(cJSON_IsNumber(a) && cJSON_IsNumber(b), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: feature %" PetscInt_FMT ": a coordinate is not a number", file, k);
+  PetscCheck(isfinite(a->valuedouble) && isfinite(b->valuedouble) && fabs(a->valuedouble) <= 180 && fabs(b->valuedouble) <= 90, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+             "%s: feature %" PetscInt_FMT ": position (%g, %g) is not a finite longitude/latitude", file, k, a->valuedouble, b->valuedouble);
+  c = proj_trans(G->pj, PJ_FWD, proj_coord(a->valuedouble, b->valuedouble, 0, 0));
+  PetscCheck(isfinite(c.xy.x) && isfinite(c.xy.y), PETSC_COMM_SELF, PETSC_ERR_LIB, "%s: feature %" PetscInt_FMT ": PROJ cannot project (%g, %g) to %s", file, k, a->valuedouble, b->valuedouble, G->crs);
+  xy[0] = c.xy.x;
+  xy[1] = c.xy.y;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode LineFromCoords(BogazGeometry G, cJSON *coords, const char file[], PetscInt k, BogazLine *L)
+{
+  PetscInt n = cJSON_GetArraySize(coords), i = 0;
+  cJSON   *pos;
+
+  PetscFunctionBegin;
+  PetscCheck(n >= 1, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: feature %" PetscInt_FMT " has no positions", file, k);
+  L->n = n;
+  PetscCall(PetscMalloc1(2 * n, &L->xy));
+  cJSON_ArrayForEach(pos, coords)
+  {
+    PetscCall(Position(G, pos, file, k, &L->xy[2 * i]));
+    i++;
+  }
+  PetscFunctionReturn(0);
+}
+
+/* Rings of a Polygon (or of every polygon of a MultiPolygon) appended to one BogazPolygon. Each
+   GeoJSON ring must be closed (first position == last); the closing position is dropped. */
+static PetscErrorCode PolygonFromRings(BogazGeometry G, cJSON *polys, PetscBool multi, const char file[], PetscInt k, BogazPolygon **poly)
+{
+  PetscInt  nring = 0, *size, r = 0;
+  cJSON    *p, *ring;
+
+  PetscFunctionBegin;
+  if (multi) {
+    cJSON_ArrayForEach(p, polys) nring += cJSON_GetArraySize(p);
+  } else nring = cJSON_GetArraySize(polys);
+  PetscCheck(nring >= 1, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: feature %" PetscInt_FMT " has no rings", file, k);
+  PetscCall(PetscMalloc1(nring, &size));
+  for (PetscInt pass = 0; pass < 2; pass++) {
+    r = 0;
+    for (cJSON *pp = multi ? polys->child : polys; pp; pp = multi ? pp->next : NULL) {
+      cJSON_ArrayForEach(ring, pp)
+      {
+        PetscInt n = cJSON_GetArraySize(ring);
+        PetscCheck(cJSON_IsArray(ring) && n >= 4, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: feature %" PetscInt_FMT " ring %" PetscInt_FMT " has %" PetscInt_FMT " positions; a closed ring needs at least 4", file, k, r, n);
+        if (pass == 0) size[r] = n - 1;
+        else {
+          PetscReal first[2], last[2];
+          PetscInt  i = 0;
+          cJSON    *pos;
+          PetscCall(Position(G, cJSON_GetArrayItem(ring, 0), file, k, first));
+          PetscCall(Position(G, cJSON_GetArrayItem(ring, n - 1), file, k, last));
+          PetscCheck(first[0] == last[0] && first[1] == last[1], PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: feature %" PetscInt_FMT " ring %" PetscInt_FMT " is not closed (its last position differs from its first)", file, k, r);
+          cJSON_ArrayForEach(pos, ring)
+          {
+            if (i == n - 1) break;
+            PetscCall(Position(G, pos, file, k, &(*poly)->xy[2 * ((*poly)->ring_start[r] + i)]));
+            i++;
+          }
+        }
+        r++;
+      }
+      if (!multi) break;
+    }
+    if (pass == 0) PetscCall(BogazPolygonCreate(nring, size, poly));
+  }
+  PetscCall(PetscFree(size));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode LineDestroy(BogazLine *L)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFree(L->xy));
+  PetscFunctionReturn(0);
+}
+
+static void LineInit(BogazLine *L)
+{
+  memset(L, 0, sizeof(*L));
+  L->index    = -1;
+  L->region   = -1;
+  L->chainage = NAN;
+}
+
+static PetscErrorCode LineProperties(cJSON *f, BogazLine *L)
+{
+  const char *name = PropString(f, "name");
+  PetscReal   x;
+
+  PetscFunctionBegin;
+  PetscCall(PetscStrncpy(L->name, name ? name : "", sizeof(L->name)));
+  if (PropNumber(f, "index", &x)) L->index = (PetscInt)x;
+  if (PropNumber(f, "region", &x)) L->region = (PetscInt)x;
+  if (PropNumber(f, "chainage_m", &x)) L->chainage = x;
+  PetscFunctionReturn(0);
+}
+
+/* Read every feature of a file that is a LineString (or Point, for points) into lines. */
+static PetscErrorCode ReadLines(BogazGeometry G, const char file[], const char type[], PetscInt *n, BogazLine **lines)
+{
+  cJSON   *root, *features, *f;
+  PetscInt k = 0;
+
+  PetscFunctionBegin;
+  PetscCall(ReadJSON(G->folder, file, &root));
+  PetscCall(FeatureList(root, file, &features));
+  *n = cJSON_GetArraySize(features);
+  PetscCheck(*n >= 1, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: no features", file);
+  PetscCall(PetscCalloc1(*n, lines));
+  cJSON_ArrayForEach(f, features)
+  {
+    cJSON *coords;
+    LineInit(&(*lines)[k]);
+    PetscCall(Geometry(f, file, k, type, &coords));
+    if (!strcmp(type, "Point")) {
+      (*lines)[k].n = 1;
+      PetscCall(PetscMalloc1(2, &(*lines)[k].xy));
+      PetscCall(Position(G, coords, file, k, (*lines)[k].xy));
+    } else {
+      PetscCall(LineFromCoords(G, coords, file, k, &(*lines)[k]));
+      PetscCheck((*lines)[k].n >= 2, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: feature %" PetscInt_FMT " is a line with fewer than 2 positions", file, k);
+    }
+    PetscCall(LineProperties(f, &(*lines)[k]));
+    k++;
+  }
+  cJSON_Delete(root);
+  PetscFunctionReturn(0);
+}
+
+/* ------------------------------------------------------------ measures along the centreline */
+
+static PetscErrorCode Project(BogazGeometry G, PetscReal x, PetscReal y, PetscReal *s, PetscReal *off)
+{
+  const BogazLine *c     = &G->route[0];
+  PetscReal        best  = PETSC_MAX_REAL;
+
+  PetscFunctionBegin;
+  *s   = 0;
+  *off = 0;
+  for (PetscInt i = 0; i + 1 < c->n; i++) {
+    PetscReal ax = c->xy[2 * i], ay = c->xy[2 * i + 1], dx = c->xy[2 * i + 2] - ax, dy = c->xy[2 * i + 3] - ay;
+    PetscReal l2 = dx * dx + dy * dy, t = l2 > 0 ? ((x - ax) * dx + (y - ay) * dy) / l2 : 0, d2;
+    t  = PetscMax(0.0, PetscMin(1.0, t));
+    d2 = PetscSqr(ax + t * dx - x) + PetscSqr(ay + t * dy - y);
+    if (d2 < best) {
+      PetscReal l = PetscSqrtReal(l2);
+      best        = d2;
+      *s          = G->cum[i] + t * l;
+      *off        = l > 0 ? (dx * (y - ay) - dy * (x - ax)) / l : 0;
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazGeometryChainage(BogazGeometry G, PetscReal x, PetscReal y, PetscReal *s, PetscReal *offset)
+{
+  PetscReal o;
+
+  PetscFunctionBegin;
+  PetscCall(Project(G, x, y, s, &o));
+  if (offset) *offset = o;
+  PetscFunctionReturn(0);
+}
+
+/* Point and left unit normal of the centreline at chainage s. */
+static void CentrelineAt(BogazGeometry G, PetscReal s, PetscReal p[2], PetscReal nrm[2])
+{
+  const BogazLine *c = &G->route[0];
+  PetscInt         i = 0;
+
+  while (i + 2 < c->n && G->cum[i + 1] < s) i++;
+  {
+    PetscReal dx = c->xy[2 * i + 2] - c->xy[2 * i], dy = c->xy[2 * i + 3] - c->xy[2 * i + 1], l = PetscSqrtReal(dx * dx + dy * dy);
+    PetscReal t = l > 0 ? (s - G->cum[i]) / l : 0;
+    p[0]        = c->xy[2 * i] + t * dx;
+    p[1]        = c->xy[2 * i + 1] + t * dy;
+    nrm[0]      = -dy / l;
+    nrm[1]      = dx / l;
+  }
+}
+
+/* Distance along the ray p + t d (t > 0) to the first crossing of the water boundary. */
+static PetscReal RayHit(const BogazPolygon *w, const PetscReal p[2], const PetscReal d[2])
+{
+  PetscReal best = PETSC_MAX_REAL;
+  for (PetscInt r = 0; r < w->nring; r++) {
+    PetscInt s = w->ring_start[r], e = w->ring_start[r + 1];
+    for (PetscInt i = s; i < e; i++) {
+      PetscInt  j = (i + 1 < e) ? i + 1 : s;
+      PetscReal ex = w->xy[2 * j] - w->xy[2 * i], ey = w->xy[2 * j + 1] - w->xy[2 * i + 1];
+      PetscReal den = d[0] * ey - d[1] * ex;
+      PetscReal qx = w->xy[2 * i] - p[0], qy = w->xy[2 * i + 1] - p[1], t, u;
+      if (den == 0) continue;
+      t = (qx * ey - qy * ex) / den;
+      u = (qx * d[1] - qy * d[0]) / den;
+      if (t > 0 && u >= 0 && u <= 1 && t < best) best = t;
+    }
+  }
+  return best;
+}
+
+static PetscErrorCode BuildWidthTable(BogazGeometry G)
+{
+  const BogazLine *c = &G->route[0];
+  PetscReal        L;
+
+  PetscFunctionBegin;
+  PetscCall(PetscMalloc1(c->n, &G->cum));
+  G->cum[0] = 0;
+  for (PetscInt i = 1; i < c->n; i++) G->cum[i] = G->cum[i - 1] + PetscSqrtReal(PetscSqr(c->xy[2 * i] - c->xy[2 * i - 2]) + PetscSqr(c->xy[2 * i + 1] - c->xy[2 * i - 1]));
+  L = G->cum[c->n - 1];
+  PetscCheck(L > 0, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "routes.geojson: the centreline has zero length");
+  G->width_ds = 25.0;
+  G->nwidth   = (PetscInt)(L / G->width_ds) + 2;
+  PetscCall(PetscMalloc1(G->nwidth, &G->width));
+  for (PetscInt k = 0; k < G->nwidth; k++) {
+    PetscReal s = PetscMin(k * G->width_ds, L), p[2], n[2], m[2];
+    CentrelineAt(G, s, p, n);
+    m[0] = -n[0];
+    m[1] = -n[1];
+    PetscCheck(BogazPolygonContains_Private(G->water, p[0], p[1]), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "routes.geojson: the centreline leaves the water at chainage %.0f m", (double)s);
+    G->width[k] = RayHit(G->water, p, n) + RayHit(G->water, p, m);
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazGeometryWidth(BogazGeometry G, PetscReal s, PetscReal *width)
+{
+  PetscReal f = s / G->width_ds;
+  PetscInt  k;
+
+  PetscFunctionBegin;
+  f      = PetscMax(0.0, PetscMin((PetscReal)(G->nwidth - 1), f));
+  k      = PetscMin((PetscInt)f, G->nwidth - 2);
+  f     -= k;
+  *width = (1 - f) * G->width[k] + f * G->width[k + 1];
+  PetscFunctionReturn(0);
+}
+
+/* ------------------------------------------------------------ depth model */
+
+static PetscErrorCode ReadBathymetry(BogazGeometry G)
+{
+  cJSON      *root, *t, *pair;
+  const char *file = "bathymetry.json";
+  PetscInt    k    = 0;
+
+  PetscFunctionBegin;
+  PetscCall(ReadJSON(G->folder, file, &root));
+  t = cJSON_GetObjectItemCaseSensitive(root, "model");
+  PetscCheck(cJSON_IsString(t) && !strcmp(t->valuestring, "thalweg-parabolic"), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: 'model' must be \"thalweg-parabolic\"", file);
+  t = cJSON_GetObjectItemCaseSensitive(root, "label");
+  PetscCall(PetscStrncpy(G->depth_label, cJSON_IsString(t) ? t->valuestring : "analytic depth model", sizeof(G->depth_label)));
+  t = cJSON_GetObjectItemCaseSensitive(root, "shore_depth_m");
+  PetscCheck(cJSON_IsNumber(t) && t->valuedouble > 0 && isfinite(t->valuedouble), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: 'shore_depth_m' must be a positive number", file);
+  G->shore_depth = t->valuedouble;
+  t              = cJSON_GetObjectItemCaseSensitive(root, "thalweg");
+  PetscCheck(cJSON_IsArray(t) && cJSON_GetArraySize(t) >= 2, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: 'thalweg' must be a list of at least two [chainage_m, depth_m] pairs", file);
+  G->nthalweg = cJSON_GetArraySize(t);
+  PetscCall(PetscMalloc1(2 * G->nthalweg, &G->thalweg));
+  cJSON_ArrayForEach(pair, t)
+  {
+    cJSON *a = cJSON_GetArrayItem(pair, 0), *b = cJSON_GetArrayItem(pair, 1);
+    PetscCheck(cJSON_IsArray(pair) && cJSON_IsNumber(a) && cJSON_IsNumber(b) && isfinite(a->valuedouble) && b->valuedouble > 0, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: thalweg entry %" PetscInt_FMT " is not [chainage_m, positive depth_m]", file, k);
+    G->thalweg[2 * k]     = a->valuedouble;
+    G->thalweg[2 * k + 1] = b->valuedouble;
+    PetscCheck(k == 0 || G->thalweg[2 * k] > G->thalweg[2 * k - 2], PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: thalweg chainages must increase (entry %" PetscInt_FMT ")", file, k);
+    PetscCheck(G->thalweg[2 * k + 1] >= G->shore_depth, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: thalweg entry %" PetscInt_FMT " is shallower than the shore depth", file, k);
+    k++;
+  }
+  cJSON_Delete(root);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazGeometryDepthAt_Private(BogazGeometry G, PetscReal x, PetscReal y, PetscReal d_wall, PetscReal *depth)
+{
+  PetscReal s, off, W, ht, r;
+  PetscInt  k = 0;
+
+  PetscFunctionBegin;
+  PetscCall(Project(G, x, y, &s, &off));
+  PetscCall(BogazGeometryWidth(G, s, &W));
+  /* thalweg depth: piecewise linear in chainage, constant beyond the table */
+  if (s <= G->thalweg[0]) ht = G->thalweg[1];
+  else if (s >= G->thalweg[2 * G->nthalweg - 2]) ht = G->thalweg[2 * G->nthalweg - 1];
+  else {
+    while (G->thalweg[2 * k + 2] < s) k++;
+    ht = G->thalweg[2 * k + 1] + (s - G->thalweg[2 * k]) / (G->thalweg[2 * k + 2] - G->thalweg[2 * k]) * (G->thalweg[2 * k + 3] - G->thalweg[2 * k + 1]);
+  }
+  /* parabolic cross-section: h = h_shore + (h_t - h_shore)(2r - r^2), r = d_wall / (W/2) */
+  r      = PetscMin(1.0, d_wall / (0.5 * W));
+  *depth = G->shore_depth + (ht - G->shore_depth) * (2 * r - r * r);
+  PetscFunctionReturn(0);
+}
+
+/* ------------------------------------------------------------ loading */
+
+static PetscErrorCode ReadStrait(BogazGeometry G)
+{
+  cJSON *root, *t;
+
+  PetscFunctionBegin;
+  PetscCall(ReadJSON(G->folder, "strait.json", &root));
+  t = cJSON_GetObjectItemCaseSensitive(root, "name");
+  PetscCall(PetscStrncpy(G->name, cJSON_IsString(t) ? t->valuestring : "", sizeof(G->name)));
+  t = cJSON_GetObjectItemCaseSensitive(root, "crs");
+  PetscCheck(cJSON_IsString(t), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "strait.json: 'crs' (the projected CRS, e.g. \"EPSG:32635\") is missing");
+  PetscCall(PetscStrncpy(G->crs, t->valuestring, sizeof(G->crs)));
+  cJSON_Delete(root);
+  {
+    PJ *P = proj_create_crs_to_crs(G->pjctx, "EPSG:4326", G->crs, NULL);
+    PetscCheck(P, PETSC_COMM_SELF, PETSC_ERR_LIB, "PROJ cannot build a transformation from EPSG:4326 to %s: %s", G->crs, proj_context_errno_string(G->pjctx, proj_context_errno(G->pjctx)));
+    G->pj = proj_normalize_for_visualization(G->pjctx, P);
+    proj_destroy(P);
+    PetscCheck(G->pj, PETSC_COMM_SELF, PETSC_ERR_LIB, "PROJ cannot normalise the transformation to %s", G->crs);
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscReal PointLineDistance(const BogazLine *L, const PetscReal p[2])
+{
+  PetscReal best = PETSC_MAX_REAL;
+  for (PetscInt i = 0; i + 1 < L->n; i++) {
+    PetscReal ax = L->xy[2 * i], ay = L->xy[2 * i + 1], dx = L->xy[2 * i + 2] - ax, dy = L->xy[2 * i + 3] - ay;
+    PetscReal l2 = dx * dx + dy * dy, t = l2 > 0 ? ((p[0] - ax) * dx + (p[1] - ay) * dy) / l2 : 0;
+    t    = PetscMax(0.0, PetscMin(1.0, t));
+    best = PetscMin(best, PetscSqr(ax + t * dx - p[0]) + PetscSqr(ay + t * dy - p[1]));
+  }
+  return PetscSqrtReal(best);
+}
+
+static PetscErrorCode ReadWater(BogazGeometry G)
+{
+  const char *file = "water.geojson";
+  cJSON      *root, *features, *f;
+  PetscInt    k = 0, nwater = 0;
+  BogazLine   open[2];
+  PetscBool   have[2] = {PETSC_FALSE, PETSC_FALSE};
+
+  PetscFunctionBegin;
+  LineInit(&open[0]);
+  LineInit(&open[1]);
+  PetscCall(ReadJSON(G->folder, file, &root));
+  PetscCall(FeatureList(root, file, &features));
+  cJSON_ArrayForEach(f, features)
+  {
+    const char *role = PropString(f, "role");
+    cJSON      *coords;
+    PetscCheck(role, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: feature %" PetscInt_FMT " has no 'role' property (water, open-north or open-south)", file, k);
+    if (!strcmp(role, "water")) {
+      PetscCheck(nwater == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: more than one water polygon", file);
+      PetscCall(Geometry(f, file, k, "Polygon", &coords));
+      PetscCall(PolygonFromRings(G, coords, PETSC_FALSE, file, k, &G->water));
+      nwater++;
+    } else if (!strcmp(role, "open-north") || !strcmp(role, "open-south")) {
+      PetscInt o = !strcmp(role, "open-south");
+      PetscCheck(!have[o], PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: two %s lines", file, role);
+      PetscCall(Geometry(f, file, k, "LineString", &coords));
+      PetscCall(LineFromCoords(G, coords, file, k, &open[o]));
+      PetscCheck(open[o].n >= 2, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: the %s line needs two positions", file, role);
+      have[o] = PETSC_TRUE;
+    } else SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: feature %" PetscInt_FMT " has unknown role '%s'", file, k, role);
+    k++;
+  }
+  cJSON_Delete(root);
+  PetscCheck(nwater == 1, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: no feature with role 'water'", file);
+  PetscCheck(have[0] && have[1], PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: the open-north and open-south lines are both required", file);
+  /* tag the ring edges lying on an open line (both ends and the midpoint within 1 mm) */
+  for (PetscInt o = 0; o < 2; o++) {
+    PetscInt ntag = 0;
+    for (PetscInt r = 0; r < G->water->nring; r++) {
+      PetscInt s = G->water->ring_start[r], e = G->water->ring_start[r + 1];
+      for (PetscInt i = s; i < e; i++) {
+        PetscInt  j     = (i + 1 < e) ? i + 1 : s;
+        PetscReal mid[2] = {0.5 * (G->water->xy[2 * i] + G->water->xy[2 * j]), 0.5 * (G->water->xy[2 * i + 1] + G->water->xy[2 * j + 1])};
+        if (PointLineDistance(&open[o], &G->water->xy[2 * i]) < 1e-3 && PointLineDistance(&open[o], &G->water->xy[2 * j]) < 1e-3 && PointLineDistance(&open[o], mid) < 1e-3) {
+          G->water->tag[i] = o == 0 ? BOGAZ_BC_OPEN_NORTH : BOGAZ_BC_OPEN_SOUTH;
+          ntag++;
+        }
+      }
+    }
+    PetscCheck(ntag > 0, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: the %s line does not lie along an edge of the water polygon", file, o == 0 ? "open-north" : "open-south");
+    PetscCall(LineDestroy(&open[o]));
+  }
+  {
+    PetscErrorCode ierr = BogazPolygonValidate(G->water);
+    PetscCheck(!ierr, PETSC_COMM_SELF, ierr, "%s: the water polygon is not valid", file);
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode ReadRoutes(BogazGeometry G)
+{
+  PetscInt   n;
+  BogazLine *lines;
+  cJSON     *root, *features, *f;
+  PetscInt   k = 0;
+
+  PetscFunctionBegin;
+  PetscCall(ReadLines(G, "routes.geojson", "LineString", &n, &lines));
+  /* roles are in the properties: read them again from the file */
+  PetscCall(ReadJSON(G->folder, "routes.geojson", &root));
+  PetscCall(FeatureList(root, "routes.geojson", &features));
+  for (int r = 0; r < 3; r++) LineInit(&G->route[r]);
+  cJSON_ArrayForEach(f, features)
+  {
+    const char *role = PropString(f, "role");
+    for (int r = 0; r < 3; r++)
+      if (role && !strcmp(role, route_roles[r])) {
+        PetscCheck(!G->route[r].xy, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "routes.geojson: two routes with role '%s'", role);
+        G->route[r] = lines[k];
+        lines[k].xy = NULL;
+      }
+    k++;
+  }
+  cJSON_Delete(root);
+  for (PetscInt i = 0; i < n; i++) PetscCall(LineDestroy(&lines[i]));
+  PetscCall(PetscFree(lines));
+  for (int r = 0; r < 3; r++) PetscCheck(G->route[r].xy, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "routes.geojson: no route with role '%s'", route_roles[r]);
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode ReadRegions(BogazGeometry G)
+{
+  const char *file = "regions.geojson";
+  cJSON      *root, *features, *f;
+  PetscInt    k = 0;
+
+  PetscFunctionBegin;
+  PetscCall(ReadJSON(G->folder, file, &root));
+  PetscCall(FeatureList(root, file, &features));
+  G->nregion = cJSON_GetArraySize(features);
+  PetscCheck(G->nregion >= 1, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: no regions", file);
+  PetscCall(PetscCalloc2(G->nregion, &G->region, G->nregion, &G->region_name));
+  cJSON_ArrayForEach(f, features)
+  {
+    const char *type, *name = PropString(f, "name");
+    cJSON      *coords;
+    PetscReal   idx;
+    PetscCheck(PropNumber(f, "index", &idx) && idx == k, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: feature %" PetscInt_FMT " must have index %" PetscInt_FMT " (regions are listed south to north)", file, k, k);
+    PetscCall(GeometryType(f, &type));
+    PetscCall(Geometry(f, file, k, !strcmp(type, "MultiPolygon") ? "MultiPolygon" : "Polygon", &coords));
+    PetscCall(PolygonFromRings(G, coords, (PetscBool)!strcmp(type, "MultiPolygon"), file, k, &G->region[k]));
+    PetscCall(PetscStrallocpy(name ? name : "", &G->region_name[k]));
+    k++;
+  }
+  cJSON_Delete(root);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazGeometryLoad(MPI_Comm comm, const char *folder, BogazGeometry *geom)
+{
+  BogazGeometry G;
+  PetscBool     isdir;
+
+  PetscFunctionBegin;
+  *geom = NULL;
+  PetscCall(PetscTestDirectory(folder, 'r', &isdir));
+  PetscCheck(isdir, comm, PETSC_ERR_FILE_OPEN, "geometry folder %s does not exist or is not readable", folder);
+  PetscCall(PetscNew(&G));
+  G->comm = comm;
+  PetscCall(PetscStrncpy(G->folder, folder, sizeof(G->folder)));
+  G->pjctx = proj_context_create();
+  PetscCheck(G->pjctx, comm, PETSC_ERR_LIB, "cannot create a PROJ context");
+  *geom = G; /* so that BogazGeometryDestroy can clean up after an error below */
+  PetscCall(ReadStrait(G));
+  PetscCall(ReadWater(G));
+  PetscCall(ReadRoutes(G));
+  PetscCall(BuildWidthTable(G));
+  PetscCall(ReadLines(G, "stations.geojson", "LineString", &G->nstation, &G->station));
+  for (PetscInt i = 0; i < G->nstation; i++) PetscCheck(G->station[i].index == i, comm, PETSC_ERR_FILE_UNEXPECTED, "stations.geojson: feature %" PetscInt_FMT " must have index %" PetscInt_FMT " (stations are listed south to north)", i, i);
+  PetscCall(ReadLines(G, "checklines.geojson", "LineString", &G->ncheck, &G->check));
+  PetscCall(ReadLines(G, "manoeuvre_points.geojson", "Point", &G->nmanoeuvre, &G->manoeuvre));
+  PetscCall(ReadRegions(G));
+  PetscCheck(G->nregion == G->nstation - 1, comm, PETSC_ERR_FILE_UNEXPECTED, "%" PetscInt_FMT " regions between %" PetscInt_FMT " stations: there must be one region fewer than stations", G->nregion, G->nstation);
+  for (PetscInt i = 0; i < G->ncheck; i++) PetscCheck(G->check[i].region >= 0 && G->check[i].region < G->nregion, comm, PETSC_ERR_FILE_UNEXPECTED, "checklines.geojson: feature %" PetscInt_FMT " has region %" PetscInt_FMT ", outside 0..%" PetscInt_FMT, i, G->check[i].region, G->nregion - 1);
+  PetscCall(ReadBathymetry(G));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazGeometryDestroy(BogazGeometry *geom)
+{
+  BogazGeometry G;
+
+  PetscFunctionBegin;
+  if (!geom || !*geom) PetscFunctionReturn(0);
+  G = *geom;
+  PetscCall(BogazPolygonDestroy(&G->water));
+  for (int r = 0; r < 3; r++) PetscCall(LineDestroy(&G->route[r]));
+  for (PetscInt i = 0; i < G->nstation; i++) PetscCall(LineDestroy(&G->station[i]));
+  for (PetscInt i = 0; i < G->ncheck; i++) PetscCall(LineDestroy(&G->check[i]));
+  for (PetscInt i = 0; i < G->nmanoeuvre; i++) PetscCall(LineDestroy(&G->manoeuvre[i]));
+  PetscCall(PetscFree(G->station));
+  PetscCall(PetscFree(G->check));
+  PetscCall(PetscFree(G->manoeuvre));
+  for (PetscInt r = 0; r < G->nregion; r++) {
+    if (G->region) PetscCall(BogazPolygonDestroy(&G->region[r]));
+    if (G->region_name) PetscCall(PetscFree(G->region_name[r]));
+  }
+  PetscCall(PetscFree2(G->region, G->region_name));
+  PetscCall(PetscFree(G->cum));
+  PetscCall(PetscFree(G->width));
+  PetscCall(PetscFree(G->thalweg));
+  if (G->pj) proj_destroy(G->pj);
+  if (G->pjctx) proj_context_destroy(G->pjctx);
+  PetscCall(PetscFree(*geom));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazGeometryGetWater(BogazGeometry G, const BogazPolygon **water)
+{
+  PetscFunctionBegin;
+  *water = G->water;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazGeometryGetStations(BogazGeometry G, PetscInt *n, const BogazLine **stations)
+{
+  PetscFunctionBegin;
+  *n        = G->nstation;
+  *stations = G->station;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazGeometryGetCheckLines(BogazGeometry G, PetscInt *n, const BogazLine **lines)
+{
+  PetscFunctionBegin;
+  *n     = G->ncheck;
+  *lines = G->check;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazGeometryGetRoute(BogazGeometry G, const char role[], const BogazLine **route)
+{
+  PetscFunctionBegin;
+  for (int r = 0; r < 3; r++)
+    if (!strcmp(role, route_roles[r])) {
+      *route = &G->route[r];
+      PetscFunctionReturn(0);
+    }
+  SETERRQ(PETSC_COMM_SELF, PETSC_ERR_ARG_UNKNOWN_TYPE, "unknown route '%s' (centreline, northbound or southbound)", role);
+}
+
+PetscErrorCode BogazGeometryGetManoeuvrePoints(BogazGeometry G, PetscInt *n, const BogazLine **points)
+{
+  PetscFunctionBegin;
+  *n      = G->nmanoeuvre;
+  *points = G->manoeuvre;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazGeometryGetRegions(BogazGeometry G, PetscInt *n, const BogazPolygon *const **regions, const char *const **names)
+{
+  PetscFunctionBegin;
+  *n = G->nregion;
+  if (regions) *regions = (const BogazPolygon *const *)G->region;
+  if (names) *names = (const char *const *)G->region_name;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazGeometryGetCRS(BogazGeometry G, const char **crs)
+{
+  PetscFunctionBegin;
+  *crs = G->crs;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazGeometryGetBathymetryLabel(BogazGeometry G, const char **label)
+{
+  PetscFunctionBegin;
+  *label = G->depth_label;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazGeometryToLonLat(BogazGeometry G, PetscInt n, const PetscReal xy[], PetscReal lonlat[])
+{
+  PetscFunctionBegin;
+  for (PetscInt i = 0; i < n; i++) {
+    PJ_COORD c    = proj_trans(G->pj, PJ_INV, proj_coord(xy[2 * i], xy[2 * i + 1], 0, 0));
+    lonlat[2 * i] = c.lp.lam;
+    lonlat[2 * i + 1] = c.lp.phi;
+  }
+  PetscFunctionReturn(0);
+}
+
+/* ------------------------------------------------------------ size field */
+
+PetscErrorCode BogazStraitSizeSetUp(BogazGeometry G, PetscReal resolution, PetscReal max_size, BogazStraitSize *ss)
+{
+  PetscReal wmin = PETSC_MAX_REAL;
+
+  PetscFunctionBegin;
+  PetscCheck(resolution > 0 && max_size >= resolution, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "resolution %g m must be positive and not above the maximum size %g m", (double)resolution, (double)max_size);
+  for (PetscInt k = 0; k < G->nwidth; k++) wmin = PetscMin(wmin, G->width[k]);
+  ss->geom       = G;
+  ss->resolution = resolution;
+  ss->max_size   = max_size;
+  ss->min_width  = wmin;
+  PetscFunctionReturn(0);
+}
+
+PetscReal BogazStraitSizeFn(PetscReal x, PetscReal y, void *ctx)
+{
+  BogazStraitSize *ss = (BogazStraitSize *)ctx;
+  PetscReal        s, off, W;
+
+  /* pure evaluation: the calls below cannot fail for a loaded geometry */
+  if (Project(ss->geom, x, y, &s, &off) || BogazGeometryWidth(ss->geom, s, &W)) return ss->resolution;
+  return PetscMin(ss->max_size, ss->resolution * W / ss->min_width);
+}

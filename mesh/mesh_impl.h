@@ -1,0 +1,43 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Private definitions shared by the files of the mesh module. */
+#ifndef BOGAZ_MESH_IMPL_H
+#define BOGAZ_MESH_IMPL_H
+
+#include "bogaz_mesh.h"
+
+struct _p_BogazMesh {
+  MPI_Comm   comm;
+  PetscInt   nv, nt, nb, ne;
+  PetscReal *xy;    /* 2*nv */
+  PetscInt  *tri;   /* 3*nt, counter-clockwise */
+  PetscInt  *nbr;   /* 3*nt, neighbour opposite local vertex, -1 on the boundary */
+  PetscInt  *bedge; /* 2*nb, water on the left */
+  PetscInt  *btag;  /* nb */
+  PetscInt  *edge;  /* 2*ne, built with nbr */
+  PetscInt  *tedge; /* 3*nt */
+  PetscReal *depth; /* nv or NULL */
+  PetscInt   nregion;
+  PetscInt  *tregion; /* nt or NULL */
+  char     **rname;   /* nregion names */
+  char       crs[64];
+  char      *provenance;
+};
+
+/* Derive neighbours and unique edges from the triangles; checks that the mesh is a manifold
+   (no edge shared by more than two triangles) and that the boundary edges given are exactly
+   the edges with one triangle. */
+PetscErrorCode BogazMeshBuildTopology_Private(BogazMesh mesh);
+
+#include "cgal_bridge.h"
+
+/* Segment-segment proper or touching intersection (used by polygon validation). */
+PetscBool BogazSegmentsIntersect_Private(const PetscReal a[2], const PetscReal b[2], const PetscReal c[2],
+                                         const PetscReal d[2]);
+/* Point in polygon with holes (even-odd over all rings). */
+PetscBool BogazPolygonContains_Private(const BogazPolygon *poly, PetscReal x, PetscReal y);
+
+/* Geometry internals needed by the depth model. */
+PetscErrorCode BogazGeometryDepthAt_Private(BogazGeometry geom, PetscReal x, PetscReal y, PetscReal d_wall,
+                                            PetscReal *depth);
+
+#endif

@@ -1,0 +1,147 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* swe-mesh: build the quality triangle mesh of a strait's water area and write it to HDF5 + XDMF. */
+#include "bogaz_mesh.h"
+
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#ifndef BOGAZ_DATADIR
+#define BOGAZ_DATADIR "data"
+#endif
+
+static const struct option longopts[] = {
+  {"geometry", required_argument, NULL, 'g'},
+  {"resolution", required_argument, NULL, 'r'},
+  {"max-size", required_argument, NULL, 'm'},
+  {"min-angle", required_argument, NULL, 'a'},
+  {"lloyd", required_argument, NULL, 'l'},
+  {"max-nodes", required_argument, NULL, 'n'},
+  {"out", required_argument, NULL, 'o'},
+  {"help", no_argument, NULL, 'h'},
+  {NULL, 0, NULL, 0},
+};
+
+static void Usage(FILE *fp)
+{
+  fprintf(fp, "Usage: swe-mesh [OPTIONS] [PETSc options]\n"
+              "Mesh a strait's water area (CGAL constrained Delaunay refinement) and write it to HDF5.\n\n"
+              "  --geometry DIR     strait folder (default %s/bosphorus)\n"
+              "  --resolution M     element size in the narrowest cross-section, m (default 40)\n"
+              "  --max-size M       largest element size, m (default 4 x resolution)\n"
+              "  --min-angle DEG    minimum-angle bound of the refinement (default 20.7)\n"
+              "  --lloyd N          Lloyd smoothing iterations (default 0)\n"
+              "  --max-nodes N      refuse meshes above N nodes (default 5000000)\n"
+              "  --out FILE         output mesh file (default bosphorus-mesh.h5; an .xdmf is written beside it)\n"
+              "  --help             this text\n"
+              "PETSc options (single dash) pass through, e.g. -info, -log_view.\n",
+          BOGAZ_DATADIR);
+}
+
+static double Now(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static PetscErrorCode Run(int argc, char **argv)
+{
+  char              geometry[PETSC_MAX_PATH_LEN] = BOGAZ_DATADIR "/bosphorus", out[PETSC_MAX_PATH_LEN] = "bosphorus-mesh.h5", prov[1024];
+  PetscReal         res = 40, maxsize = -1, area;
+  PetscInt          maxnodes = 5000000, nv, nt, nb, count[4] = {0, 0, 0, 0};
+  BogazMeshParams   params;
+  BogazGeometry     geom;
+  BogazMesh         mesh;
+  BogazMeshQuality  q;
+  BogazStraitSize   ss;
+  const BogazPolygon *water;
+  const PetscInt   *btag;
+  const PetscReal  *depth;
+  const char       *crs, *label;
+  double            t0;
+  int               c;
+
+  PetscFunctionBegin;
+  PetscCall(BogazMeshParamsDefault(&params));
+  optind = 1;
+  while ((c = getopt_long(argc, argv, "h", longopts, NULL)) != -1) {
+    switch (c) {
+    case 'g': PetscCall(PetscStrncpy(geometry, optarg, sizeof(geometry))); break;
+    case 'r': PetscCall(BogazParseReal("--resolution", optarg, 1, 1e4, &res)); break;
+    case 'm': PetscCall(BogazParseReal("--max-size", optarg, 1, 1e5, &maxsize)); break;
+    case 'a': PetscCall(BogazParseReal("--min-angle", optarg, 1, 30, &params.min_angle_deg)); break;
+    case 'l': PetscCall(BogazParseInt("--lloyd", optarg, 0, 1000, &params.lloyd_iterations)); break;
+    case 'n': PetscCall(BogazParseInt("--max-nodes", optarg, 100, 100000000, &maxnodes)); break;
+    case 'o': PetscCall(PetscStrncpy(out, optarg, sizeof(out))); break;
+    case 'h': Usage(stdout); PetscFunctionReturn(0);
+    default: SETERRQ(PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "unknown or incomplete option (see swe-mesh --help)");
+    }
+  }
+  PetscCheck(optind == argc, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "unexpected argument '%s' (see swe-mesh --help)", argv[optind]);
+  if (maxsize < 0) maxsize = 4 * res;
+  PetscCheck(maxsize >= res, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "--max-size %g m is below --resolution %g m", (double)maxsize, (double)res);
+
+  t0 = Now();
+  PetscCall(BogazGeometryLoad(PETSC_COMM_WORLD, geometry, &geom));
+  PetscCall(BogazGeometryGetWater(geom, &water));
+  area = BogazPolygonArea(water);
+  {
+    /* refuse up front what would not fit: a mesh at the finest size everywhere bounds the count */
+    double est = area / (0.433 * res * res) / 2;
+    PetscCheck(est <= maxnodes, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "resolution %g m over %.1f km^2 could need up to %.3g nodes (about %.1f GiB to mesh), above --max-nodes %" PetscInt_FMT, (double)res, area / 1e6, est, est * 600 / (1 << 30), maxnodes);
+  }
+  params.max_vertices = maxnodes;
+  PetscCall(BogazStraitSizeSetUp(geom, res, maxsize, &ss));
+  params.size_fn  = BogazStraitSizeFn;
+  params.size_ctx = &ss;
+  PetscCall(BogazMeshCreateFromPolygon(PETSC_COMM_WORLD, water, &params, &mesh));
+  PetscCall(BogazMeshSetDepthFromGeometry(mesh, geom));
+  PetscCall(BogazMeshSetRegionsFromGeometry(mesh, geom));
+  PetscCall(BogazGeometryGetCRS(geom, &crs));
+  PetscCall(BogazGeometryGetBathymetryLabel(geom, &label));
+  PetscCall(PetscSNPrintf(prov, sizeof(prov), "swe-mesh: geometry %s, resolution %g m, max size %g m, min angle %g deg, Lloyd %" PetscInt_FMT "; depth: %s", geometry, (double)res, (double)maxsize, (double)params.min_angle_deg, params.lloyd_iterations, label));
+  PetscCall(BogazMeshSetInfo(mesh, crs, prov));
+  PetscCall(BogazMeshGetQuality(mesh, &q));
+  PetscCall(BogazMeshGetSizes(mesh, &nv, &nt, &nb));
+  PetscCall(BogazMeshGetBoundary(mesh, NULL, &btag));
+  for (PetscInt e = 0; e < nb; e++) count[btag[e]]++;
+  PetscCall(BogazMeshSave(mesh, out));
+  PetscCall(BogazMeshGetDepth(mesh, &depth));
+  {
+    PetscReal dmin = PETSC_MAX_REAL, dmax = 0;
+    for (PetscInt i = 0; i < nv; i++) {
+      dmin = PetscMin(dmin, depth[i]);
+      dmax = PetscMax(dmax, depth[i]);
+    }
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "swe-mesh: %s, resolution %g m in the narrowest section (%.0f m wide), max size %g m\n", geometry, (double)res, (double)ss.min_width, (double)maxsize));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  nodes %" PetscInt_FMT ", triangles %" PetscInt_FMT ", boundary edges %" PetscInt_FMT " (wall %" PetscInt_FMT ", open-north %" PetscInt_FMT ", open-south %" PetscInt_FMT ")\n", nv, nt, nb, count[1], count[2], count[3]));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  minimum angle %.2f deg, maximum angle %.2f deg, edges %.1f-%.1f m (mean %.1f m)\n", (double)q.min_angle_deg, (double)q.max_angle_deg, (double)q.min_edge, (double)q.max_edge, (double)q.mean_edge));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  water area %.4f km^2 (polygon %.4f km^2)\n", (double)q.area / 1e6, (double)area / 1e6));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  depth %.1f-%.1f m (%s)\n", (double)dmin, (double)dmax, label));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  seconds %.2f\n", Now() - t0));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  wrote %s\n", out));
+  }
+  PetscCall(BogazMeshDestroy(&mesh));
+  PetscCall(BogazGeometryDestroy(&geom));
+  PetscFunctionReturn(0);
+}
+
+int main(int argc, char **argv)
+{
+  int            targc, pargc;
+  char         **targv, **pargv;
+  PetscErrorCode ierr;
+
+  if (BogazToolSplitArgs(argc, argv, longopts, &targc, &targv, &pargc, &pargv)) return 1;
+  ierr = PetscInitialize(&pargc, &pargv, NULL, "swe-mesh: mesh a strait (see swe-mesh --help)");
+  if (ierr) return 1;
+  ierr = BogazToolInitialize("swe-mesh");
+  if (!ierr) ierr = Run(targc, targv);
+  ierr = BogazToolFinalize(ierr);
+  free(targv);
+  free(pargv);
+  return ierr;
+}
