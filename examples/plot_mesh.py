@@ -41,6 +41,8 @@ def main():
             bt = g["boundary_tags"][...]
             depth = g["depth"][...] if "depth" in g else None
             crs = g.attrs.get("crs", "")
+            if isinstance(crs, bytes):
+                crs = crs.decode("utf-8", "replace")
     except OSError as e:
         fail(f"cannot read {args.mesh}: {e}")
     if xy.ndim != 2 or xy.shape[1] != 2 or tri.ndim != 2 or tri.shape[1] != 3:

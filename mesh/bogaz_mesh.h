@@ -81,7 +81,8 @@ PetscErrorCode BogazGeometryGetRegions(BogazGeometry geom, PetscInt *n, const Bo
 PetscErrorCode BogazGeometryGetCRS(BogazGeometry geom, const char **crs);
 /* Project a projected (x, y) back to (lon, lat) in degrees, for output. Not collective. */
 PetscErrorCode BogazGeometryToLonLat(BogazGeometry geom, PetscInt n, const PetscReal xy[], PetscReal lonlat[]);
-/* Width (m) of the cross-section of the water perpendicular to the centreline at chainage s (m). */
+/* Width W(s) (m) of the strait at chainage s (m): twice the distance from the centreline point
+   at s to the nearest wall, i.e. the diameter of the largest wall-free circle centred there. */
 PetscErrorCode BogazGeometryWidth(BogazGeometry geom, PetscReal s, PetscReal *width);
 /* Chainage (m) of (x, y) projected on the centreline, and the signed offset (m, positive to the
    left of the south-to-north centreline, i.e. towards the west/European shore). */

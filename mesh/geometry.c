@@ -295,8 +295,8 @@ PetscErrorCode BogazGeometryChainage(BogazGeometry G, PetscReal x, PetscReal y, 
   PetscFunctionReturn(0);
 }
 
-/* Point and left unit normal of the centreline at chainage s. */
-static void CentrelineAt(BogazGeometry G, PetscReal s, PetscReal p[2], PetscReal nrm[2])
+/* Point of the centreline at chainage s. */
+static void CentrelineAt(BogazGeometry G, PetscReal s, PetscReal p[2])
 {
   const BogazLine *c = &G->route[0];
   PetscInt         i = 0;
@@ -307,29 +307,25 @@ static void CentrelineAt(BogazGeometry G, PetscReal s, PetscReal p[2], PetscReal
     PetscReal t = l > 0 ? (s - G->cum[i]) / l : 0;
     p[0]        = c->xy[2 * i] + t * dx;
     p[1]        = c->xy[2 * i + 1] + t * dy;
-    nrm[0]      = -dy / l;
-    nrm[1]      = dx / l;
   }
 }
 
-/* Distance along the ray p + t d (t > 0) to the first crossing of the water boundary. */
-static PetscReal RayHit(const BogazPolygon *w, const PetscReal p[2], const PetscReal d[2])
+/* Distance from p to the nearest wall edge of the water polygon (open edges excluded). */
+static PetscReal WallDistance(const BogazPolygon *w, const PetscReal p[2])
 {
   PetscReal best = PETSC_MAX_REAL;
   for (PetscInt r = 0; r < w->nring; r++) {
     PetscInt s = w->ring_start[r], e = w->ring_start[r + 1];
     for (PetscInt i = s; i < e; i++) {
       PetscInt  j = (i + 1 < e) ? i + 1 : s;
-      PetscReal ex = w->xy[2 * j] - w->xy[2 * i], ey = w->xy[2 * j + 1] - w->xy[2 * i + 1];
-      PetscReal den = d[0] * ey - d[1] * ex;
-      PetscReal qx = w->xy[2 * i] - p[0], qy = w->xy[2 * i + 1] - p[1], t, u;
-      if (den == 0) continue;
-      t = (qx * ey - qy * ex) / den;
-      u = (qx * d[1] - qy * d[0]) / den;
-      if (t > 0 && u >= 0 && u <= 1 && t < best) best = t;
+      PetscReal ax = w->xy[2 * i], ay = w->xy[2 * i + 1], dx = w->xy[2 * j] - ax, dy = w->xy[2 * j + 1] - ay;
+      PetscReal l2 = dx * dx + dy * dy, t = l2 > 0 ? ((p[0] - ax) * dx + (p[1] - ay) * dy) / l2 : 0;
+      if (w->tag[i] != BOGAZ_BC_WALL) continue;
+      t    = PetscMax(0.0, PetscMin(1.0, t));
+      best = PetscMin(best, PetscSqr(ax + t * dx - p[0]) + PetscSqr(ay + t * dy - p[1]));
     }
   }
-  return best;
+  return PetscSqrtReal(best);
 }
 
 static PetscErrorCode BuildWidthTable(BogazGeometry G)
@@ -347,12 +343,11 @@ static PetscErrorCode BuildWidthTable(BogazGeometry G)
   G->nwidth   = (PetscInt)(L / G->width_ds) + 2;
   PetscCall(PetscMalloc1(G->nwidth, &G->width));
   for (PetscInt k = 0; k < G->nwidth; k++) {
-    PetscReal s = PetscMin(k * G->width_ds, L), p[2], n[2], m[2];
-    CentrelineAt(G, s, p, n);
-    m[0] = -n[0];
-    m[1] = -n[1];
+    PetscReal s = PetscMin(k * G->width_ds, L), p[2];
+    CentrelineAt(G, s, p);
     PetscCheck(BogazPolygonContains_Private(G->water, p[0], p[1]), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "routes.geojson: the centreline leaves the water at chainage %.0f m", (double)s);
-    G->width[k] = RayHit(G->water, p, n) + RayHit(G->water, p, m);
+    /* W(s): diameter of the largest wall-free circle centred on the centreline (data/bosphorus/README) */
+    G->width[k] = 2 * WallDistance(G->water, p);
   }
   PetscFunctionReturn(0);
 }
@@ -595,6 +590,7 @@ PetscErrorCode BogazGeometryLoad(MPI_Comm comm, const char *folder, BogazGeometr
   PetscCall(PetscStrncpy(G->folder, folder, sizeof(G->folder)));
   G->pjctx = proj_context_create();
   PetscCheck(G->pjctx, comm, PETSC_ERR_LIB, "cannot create a PROJ context");
+  proj_log_level(G->pjctx, PJ_LOG_NONE); /* errors are reported by bogaz, naming the file */
   *geom = G; /* so that BogazGeometryDestroy can clean up after an error below */
   PetscCall(ReadStrait(G));
   PetscCall(ReadWater(G));

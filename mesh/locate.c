@@ -28,7 +28,8 @@ static inline void Barycentric(const PetscReal *xy, const PetscInt *v, PetscReal
   b[0] = 1 - b[1] - b[2];
 }
 
-#define BARY_TOL 1e-12
+/* about 5e-9 m on a 50 m triangle: covers the round-off of UTM-sized coordinates on edges */
+#define BARY_TOL 1e-10
 
 static PetscErrorCode BuildCSR(PetscInt nc, PetscInt nobj, PetscInt gx, PetscInt gy, PetscReal x0, PetscReal y0, PetscReal h, const PetscReal *box, PetscInt **start, PetscInt **item)
 {

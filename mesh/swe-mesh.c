@@ -20,6 +20,7 @@ static const struct option longopts[] = {
   {"lloyd", required_argument, NULL, 'l'},
   {"max-nodes", required_argument, NULL, 'n'},
   {"out", required_argument, NULL, 'o'},
+  {"check", required_argument, NULL, 'c'},
   {"help", no_argument, NULL, 'h'},
   {NULL, 0, NULL, 0},
 };
@@ -35,6 +36,7 @@ static void Usage(FILE *fp)
               "  --lloyd N          Lloyd smoothing iterations (default 0)\n"
               "  --max-nodes N      refuse meshes above N nodes (default 5000000)\n"
               "  --out FILE         output mesh file (default bosphorus-mesh.h5; an .xdmf is written beside it)\n"
+              "  --check FILE       read and validate a mesh (or scenario) file and print its summary\n"
               "  --help             this text\n"
               "PETSc options (single dash) pass through, e.g. -info, -log_view.\n",
           BOGAZ_DATADIR);
@@ -47,19 +49,48 @@ static double Now(void)
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
+/* What a user checks of a mesh: sizes, tags, quality, area, depth, provenance. */
+static PetscErrorCode Summary(BogazMesh mesh, const char *path)
+{
+  PetscInt          nv, nt, nb, nreg, count[4] = {0, 0, 0, 0};
+  BogazMeshQuality  q;
+  const PetscInt   *btag;
+  const PetscReal  *depth;
+  const char       *crs, *prov;
+
+  PetscFunctionBegin;
+  PetscCall(BogazMeshGetQuality(mesh, &q));
+  PetscCall(BogazMeshGetSizes(mesh, &nv, &nt, &nb));
+  PetscCall(BogazMeshGetBoundary(mesh, NULL, &btag));
+  PetscCall(BogazMeshGetDepth(mesh, &depth));
+  PetscCall(BogazMeshGetRegions(mesh, &nreg, NULL, NULL));
+  PetscCall(BogazMeshGetInfo(mesh, &crs, &prov));
+  for (PetscInt e = 0; e < nb; e++) count[btag[e]]++;
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  %s: nodes %" PetscInt_FMT ", triangles %" PetscInt_FMT ", boundary edges %" PetscInt_FMT " (wall %" PetscInt_FMT ", open-north %" PetscInt_FMT ", open-south %" PetscInt_FMT "), regions %" PetscInt_FMT ", CRS %s\n", path, nv, nt, nb, count[1], count[2], count[3], nreg, crs));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  minimum angle %.2f deg, maximum angle %.2f deg, edges %.1f-%.1f m (mean %.1f m)\n", (double)q.min_angle_deg, (double)q.max_angle_deg, (double)q.min_edge, (double)q.max_edge, (double)q.mean_edge));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  water area %.4f km^2\n", (double)q.area / 1e6));
+  if (depth) {
+    PetscReal dmin = PETSC_MAX_REAL, dmax = 0;
+    for (PetscInt i = 0; i < nv; i++) {
+      dmin = PetscMin(dmin, depth[i]);
+      dmax = PetscMax(dmax, depth[i]);
+    }
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  depth %.1f-%.1f m\n", (double)dmin, (double)dmax));
+  }
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  provenance: %s\n", prov));
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode Run(int argc, char **argv)
 {
-  char              geometry[PETSC_MAX_PATH_LEN] = BOGAZ_DATADIR "/bosphorus", out[PETSC_MAX_PATH_LEN] = "bosphorus-mesh.h5", prov[1024];
+  char              geometry[PETSC_MAX_PATH_LEN] = BOGAZ_DATADIR "/bosphorus", out[PETSC_MAX_PATH_LEN] = "bosphorus-mesh.h5", prov[1024], check[PETSC_MAX_PATH_LEN] = "";
   PetscReal         res = 40, maxsize = -1, area;
-  PetscInt          maxnodes = 5000000, nv, nt, nb, count[4] = {0, 0, 0, 0};
+  PetscInt          maxnodes = 5000000;
   BogazMeshParams   params;
   BogazGeometry     geom;
   BogazMesh         mesh;
-  BogazMeshQuality  q;
   BogazStraitSize   ss;
   const BogazPolygon *water;
-  const PetscInt   *btag;
-  const PetscReal  *depth;
   const char       *crs, *label;
   double            t0;
   int               c;
@@ -67,7 +98,8 @@ static PetscErrorCode Run(int argc, char **argv)
   PetscFunctionBegin;
   PetscCall(BogazMeshParamsDefault(&params));
   optind = 1;
-  while ((c = getopt_long(argc, argv, "h", longopts, NULL)) != -1) {
+  opterr = 0; /* unknown options are reported below, in the tool's own words */
+  while ((c = getopt_long(argc, argv, ":h", longopts, NULL)) != -1) {
     switch (c) {
     case 'g': PetscCall(PetscStrncpy(geometry, optarg, sizeof(geometry))); break;
     case 'r': PetscCall(BogazParseReal("--resolution", optarg, 1, 1e4, &res)); break;
@@ -76,11 +108,19 @@ static PetscErrorCode Run(int argc, char **argv)
     case 'l': PetscCall(BogazParseInt("--lloyd", optarg, 0, 1000, &params.lloyd_iterations)); break;
     case 'n': PetscCall(BogazParseInt("--max-nodes", optarg, 100, 100000000, &maxnodes)); break;
     case 'o': PetscCall(PetscStrncpy(out, optarg, sizeof(out))); break;
+    case 'c': PetscCall(PetscStrncpy(check, optarg, sizeof(check))); break;
     case 'h': Usage(stdout); PetscFunctionReturn(0);
-    default: SETERRQ(PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "unknown or incomplete option (see swe-mesh --help)");
+    case ':': SETERRQ(PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "option %s needs a value (see swe-mesh --help)", argv[optind - 1]);
+    default: SETERRQ(PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "unknown option %s (see swe-mesh --help)", argv[optind - 1]);
     }
   }
   PetscCheck(optind == argc, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "unexpected argument '%s' (see swe-mesh --help)", argv[optind]);
+  if (check[0]) {
+    PetscCall(BogazMeshLoad(PETSC_COMM_WORLD, check, &mesh));
+    PetscCall(Summary(mesh, check));
+    PetscCall(BogazMeshDestroy(&mesh));
+    PetscFunctionReturn(0);
+  }
   if (maxsize < 0) maxsize = 4 * res;
   PetscCheck(maxsize >= res, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "--max-size %g m is below --resolution %g m", (double)maxsize, (double)res);
 
@@ -91,7 +131,7 @@ static PetscErrorCode Run(int argc, char **argv)
   {
     /* refuse up front what would not fit: a mesh at the finest size everywhere bounds the count */
     double est = area / (0.433 * res * res) / 2;
-    PetscCheck(est <= maxnodes, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "resolution %g m over %.1f km^2 could need up to %.3g nodes (about %.1f GiB to mesh), above --max-nodes %" PetscInt_FMT, (double)res, area / 1e6, est, est * 600 / (1 << 30), maxnodes);
+    PetscCheck(est <= maxnodes, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "resolution %.1f m over %.1f km^2 could need up to %.3g nodes (about %.1f GiB to mesh), above --max-nodes %" PetscInt_FMT, (double)res, area / 1e6, est, est * 600 / (1 << 30), maxnodes);
   }
   params.max_vertices = maxnodes;
   PetscCall(BogazStraitSizeSetUp(geom, res, maxsize, &ss));
@@ -102,28 +142,12 @@ static PetscErrorCode Run(int argc, char **argv)
   PetscCall(BogazMeshSetRegionsFromGeometry(mesh, geom));
   PetscCall(BogazGeometryGetCRS(geom, &crs));
   PetscCall(BogazGeometryGetBathymetryLabel(geom, &label));
-  PetscCall(PetscSNPrintf(prov, sizeof(prov), "swe-mesh: geometry %s, resolution %g m, max size %g m, min angle %g deg, Lloyd %" PetscInt_FMT "; depth: %s", geometry, (double)res, (double)maxsize, (double)params.min_angle_deg, params.lloyd_iterations, label));
+  PetscCall(PetscSNPrintf(prov, sizeof(prov), "swe-mesh: geometry %s, resolution %.1f m, max size %.1f m, min angle %.2f deg, Lloyd %" PetscInt_FMT "; depth: %s", geometry, (double)res, (double)maxsize, (double)params.min_angle_deg, params.lloyd_iterations, label));
   PetscCall(BogazMeshSetInfo(mesh, crs, prov));
-  PetscCall(BogazMeshGetQuality(mesh, &q));
-  PetscCall(BogazMeshGetSizes(mesh, &nv, &nt, &nb));
-  PetscCall(BogazMeshGetBoundary(mesh, NULL, &btag));
-  for (PetscInt e = 0; e < nb; e++) count[btag[e]]++;
   PetscCall(BogazMeshSave(mesh, out));
-  PetscCall(BogazMeshGetDepth(mesh, &depth));
-  {
-    PetscReal dmin = PETSC_MAX_REAL, dmax = 0;
-    for (PetscInt i = 0; i < nv; i++) {
-      dmin = PetscMin(dmin, depth[i]);
-      dmax = PetscMax(dmax, depth[i]);
-    }
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "swe-mesh: %s, resolution %g m in the narrowest section (%.0f m wide), max size %g m\n", geometry, (double)res, (double)ss.min_width, (double)maxsize));
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  nodes %" PetscInt_FMT ", triangles %" PetscInt_FMT ", boundary edges %" PetscInt_FMT " (wall %" PetscInt_FMT ", open-north %" PetscInt_FMT ", open-south %" PetscInt_FMT ")\n", nv, nt, nb, count[1], count[2], count[3]));
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  minimum angle %.2f deg, maximum angle %.2f deg, edges %.1f-%.1f m (mean %.1f m)\n", (double)q.min_angle_deg, (double)q.max_angle_deg, (double)q.min_edge, (double)q.max_edge, (double)q.mean_edge));
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  water area %.4f km^2 (polygon %.4f km^2)\n", (double)q.area / 1e6, (double)area / 1e6));
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  depth %.1f-%.1f m (%s)\n", (double)dmin, (double)dmax, label));
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  seconds %.2f\n", Now() - t0));
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  wrote %s\n", out));
-  }
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "swe-mesh: %s, resolution %.1f m in the narrowest section (%.0f m wide), max size %.1f m, polygon area %.4f km^2\n", geometry, (double)res, (double)ss.min_width, (double)maxsize, (double)area / 1e6));
+  PetscCall(Summary(mesh, out));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  seconds %.2f\n", Now() - t0));
   PetscCall(BogazMeshDestroy(&mesh));
   PetscCall(BogazGeometryDestroy(&geom));
   PetscFunctionReturn(0);

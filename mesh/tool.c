@@ -102,7 +102,7 @@ PetscErrorCode BogazParseReal(const char opt[], const char s[], PetscReal lo, Pe
   while (*end == ' ') end++;
   PetscCheck(end != s && *end == 0, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "option %s: '%s' is not a number", opt, s);
   PetscCheck(isfinite(x) && errno != ERANGE, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "option %s: '%s' is not a finite number", opt, s);
-  PetscCheck(x >= lo && x <= hi, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "option %s: %g is outside the allowed range [%g, %g]", opt, x, (double)lo, (double)hi);
+  PetscCheck(x >= lo && x <= hi, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "option %s: %.10g is outside the allowed range [%.10g, %.10g]", opt, x, (double)lo, (double)hi);
   *v = x;
   PetscFunctionReturn(0);
 }

@@ -1,7 +1,24 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Tests of the mesh module: `meson test --suite mesh`.
 test_inc = include_directories('..')
-foreach t : ['test_bridge', 'test_io', 'test_locate']
+foreach t : ['test_bridge', 'test_io', 'test_locate', 'test_bosphorus']
   exe = executable(t, t + '.c', dependencies : bogaz_mesh_dep, include_directories : test_inc)
   test(t, exe, suite : ['mesh', 'unit'], workdir : meson.current_build_dir(), timeout : 120)
 endforeach
+
+# Tool-level bad-input catalogue (needs Debian's python3 with h5py).
+if python3.found()
+  test('swe_mesh_cli', python3,
+    args : [files('test_swe_mesh_cli.py'), swe_mesh, meson.project_source_root() / 'data'],
+    suite : ['mesh', 'cli'], timeout : 300)
+  test('bosphorus_geometry', python3,
+    args : [meson.project_source_root() / 'data' / 'bosphorus' / 'check_geometry.py'],
+    suite : ['data'], timeout : 120)
+endif
+
+if get_option('benchmarks')
+  foreach b : ['bench_mesh', 'bench_locate']
+    exe = executable(b, b + '.c', dependencies : bogaz_mesh_dep, include_directories : test_inc)
+    benchmark(b, exe, suite : 'mesh', timeout : 300)
+  endforeach
+endif

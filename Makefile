@@ -1,0 +1,57 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Thin wrapper: install the Debian packages bogaz needs, configure, build, run the demo or the tests.
+BUILD      ?= build
+MESONFLAGS ?=
+PYTHON     := /usr/bin/python3
+OUT        ?= out
+
+# Debian 12 packages: toolchain, PETSc 3.18 (with SuiteSparse, MUMPS, hypre, HDF5), CGAL 5.5,
+# HDF5 (openmpi), Open MPI, PROJ, cJSON, OpenBLAS (2-3x faster LU than the reference BLAS),
+# and Debian's Python modules for the scripts and the geometry checks.
+DEBS := gcc g++ make cmake pkg-config meson ninja-build \
+        petsc-dev libpetsc-real3.18-dev libsuitesparse-dev libhdf5-openmpi-dev hdf5-tools \
+        openmpi-bin libopenmpi-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev \
+        libproj-dev proj-data libcjson-dev libopenblas0-pthread \
+        python3 python3-h5py python3-numpy python3-matplotlib python3-shapely python3-pyproj
+
+.PHONY: all deps build demo test bench clean
+
+all: build
+
+# Installs only what is missing (a no-op when everything is there): as root directly, else via sudo.
+deps:
+	@missing=""; for p in $(DEBS); do \
+	  dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = 0 ]; then SUDO=; else SUDO=sudo; fi; \
+	  echo "bogaz: installing Debian packages:$$missing"; \
+	  $$SUDO apt-get update -q && \
+	  DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -q --no-install-recommends $$missing; \
+	fi
+
+$(BUILD)/build.ninja:
+	meson setup $(MESONFLAGS) $(BUILD)
+
+build: deps $(BUILD)/build.ninja
+	ninja -C $(BUILD)
+
+# The main job on the built-in Bosphorus data; results land in $(OUT)/.
+demo: build
+	@mkdir -p $(OUT)
+	./$(BUILD)/mesh/swe-mesh --out $(OUT)/bosphorus-mesh.h5
+	$(PYTHON) examples/plot_mesh.py $(OUT)/bosphorus-mesh.h5 --out $(OUT)/bosphorus-mesh.png
+	@echo "bogaz demo: results in $(OUT)/ (bosphorus-mesh.h5 opens in ParaView through bosphorus-mesh.xdmf; picture bosphorus-mesh.png)"
+
+# Every test suite (benchmarks excluded: see `make bench`).
+test: build
+	meson test -C $(BUILD) --print-errorlogs
+
+# Benchmarks on a release build.
+bench: deps
+	@[ -f build-release/build.ninja ] || meson setup --buildtype=release build-release
+	ninja -C build-release
+	meson test -C build-release --benchmark --print-errorlogs
+
+clean:
+	rm -rf $(BUILD) build-release $(OUT)

@@ -1,0 +1,1363 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Regenerate the committed Bosphorus geometry data (water area, routes, stations, regions, checklines, depth model) from GSHHG via GMT."""
+
+import argparse
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+import pyproj
+from shapely.geometry import LineString, Point, Polygon, box
+from shapely.geometry.polygon import orient
+from shapely.ops import polygonize, split, transform, unary_union
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+REGION = (28.95, 29.25, 40.97, 41.26)  # west, east, south, north (degrees)
+SOURCE = "GSHHG 2.3.7 full resolution, Wessel & Smith; via GMT"
+LICENCE = "LGPL-3.0-or-later (GSHHG)"
+
+SIMPLIFY_TOLERANCE_M = 12.0   # Douglas-Peucker tolerance on the coast arcs
+MIN_ANGLE_DEG = 45.0          # minimum interior (water-side) angle at a ring vertex
+MIN_EDGE_M = 8.0              # minimum ring edge length
+MIN_CLEARANCE_M = 8.0         # minimum vertex distance to a non-adjacent edge
+DECIMALS = 7                  # lon/lat decimals in the GeoJSON output
+SECTION_WINDOW_M = 600.0      # half-window of the centreline chord giving section directions
+LANE_OFFSET_SIGMA_M = 800.0   # Gaussian smoothing of the quarter-width lane offset along the centreline
+LANE_SIGMA_M = 300.0          # Gaussian smoothing of the lane mid-lines
+
+# (lat, lon) WGS84, approximate, from the design brief section 3.
+PLACES = [
+    ("Ahırkapı lighthouse", 41.0063, 28.9854, "lighthouse"),
+    ("Kadıköy İnciburnu lighthouse", 40.9926, 29.0149, "lighthouse"),
+    ("Kız Kulesi", 41.0211, 29.0041, "lighthouse"),
+    ("Üsküdar", 41.0263, 29.0144, "place"),
+    ("Beşiktaş", 41.0436, 29.0074, "place"),
+    ("Ortaköy", 41.0477, 29.0270, "place"),
+    ("Arnavutköy", 41.0681, 29.0431, "place"),
+    ("Bebek", 41.0756, 29.044, "place"),
+    ("Rumeli Hisarı", 41.0841, 29.0574, "place"),
+    ("Anadolu Hisarı", 41.0805, 29.0661, "place"),
+    ("Kanlıca", 41.100, 29.066, "place"),
+    ("Emirgan", 41.1031, 29.0556, "place"),
+    ("Beykoz", 41.125, 29.10, "place"),
+    ("Tarabya", 41.1386, 29.0528, "place"),
+    ("Büyükdere", 41.1636, 29.0422, "place"),
+    ("Sarıyer", 41.1665, 29.0554, "place"),
+    ("Rumeli Kavağı", 41.1817, 29.0750, "place"),
+    ("Rumeli Feneri", 41.2343, 29.1121, "lighthouse"),
+    ("Anadolu Feneri", 41.2175, 29.1521, "lighthouse"),
+    ("15 July Martyrs Bridge", 41.045, 29.034, "bridge"),
+    ("Fatih Sultan Mehmet Bridge", 41.091, 29.061, "bridge"),
+    ("Yavuz Sultan Selim Bridge", 41.200, 29.109, "bridge"),
+    ("Yeniköy", 41.12, 29.07, "bend"),
+    ("Kandilli", 41.07, 29.06, "bend"),
+]
+PLACE = {p[0]: (p[1], p[2]) for p in PLACES}
+
+# Stations, south to north: (name, anchor, shift in metres of chainage).  The anchor is
+# "south"/"north" (a line parallel to that open boundary, shift metres inside it) or a
+# place whose projection on the centreline, plus the shift, gives the chainage.
+# Yeniköy sits 300 m before its place so that the 80-degree Yeniköy turn falls in
+# region 6, and the Beykoz station 400 m past Tarabya so that region 6
+# (Yeniköy-Beykoz) holds Tarabya as the regions of the design brief do: the Beykoz
+# shore faces Yeniköy and Tarabya across the bend.
+STATIONS = [
+    ("Ahırkapı", "south", 300.0),
+    ("Üsküdar", "Üsküdar", 0.0),
+    ("Ortaköy", "Ortaköy", 0.0),
+    ("Arnavutköy", "Arnavutköy", 0.0),
+    ("Kandilli", "Kandilli", 0.0),
+    ("Kanlıca", "Kanlıca", 0.0),
+    ("Yeniköy", "Yeniköy", -300.0),
+    ("Beykoz", "Tarabya", 400.0),
+    ("Büyükdere", "Büyükdere", 0.0),
+    ("Rumeli Kavağı", "Rumeli Kavağı", 0.0),
+    ("Rumeli Feneri", "north", 300.0),
+]
+REGION_NAMES = [
+    "Ahırkapı–Üsküdar (southern entrance)",
+    "Üsküdar–Ortaköy",
+    "Ortaköy–Arnavutköy (Akıntıburnu)",
+    "Arnavutköy–Kandilli (Bebek)",
+    "Kandilli–Kanlıca (the narrows, the Hisars)",
+    "Kanlıca–Yeniköy (Emirgan, İstinye)",
+    "Yeniköy–Beykoz (the 80° turn, Tarabya)",
+    "Beykoz–Büyükdere (Umuryeri)",
+    "Büyükdere–Rumeli Kavağı (Sarıyer)",
+    "Rumeli Kavağı–Rumeli Feneri (northern entrance)",
+]
+
+# Manoeuvre points: the interior vertices of the 13-leg Douglas-Peucker approximation
+# of the centreline, south to north, named here (each must lie within 1.5 km of its
+# hint, lat/lon) with the study's figures where it gives them.
+MANOEUVRE_POINTS = [
+    ("Üsküdar (Kız Kulesi)", 41.023, 28.997, dict(study_turn_deg=45)),
+    ("Ortaköy", 41.046, 29.038, dict(study_turn_deg=45)),
+    ("Akıntıburnu–Bebek", 41.072, 29.049, {}),
+    ("Kandilli", 41.078, 29.058, dict(blind_bend=True)),
+    ("Kanlıca–Emirgan", 41.100, 29.060, {}),
+    ("Yeniköy", 41.120, 29.080, dict(study_turn_deg=80, blind_bend=True)),
+    ("Tarabya", 41.137, 29.064, {}),
+    ("Umuryeri", 41.152, 29.058, dict(study_turn_deg=70)),
+    ("Büyükdere", 41.160, 29.061, dict(study_turn_deg=45)),
+    ("Sarıyer", 41.170, 29.076, {}),
+    ("Rumeli Kavağı", 41.180, 29.082, {}),
+    ("Yavuz Sultan Selim Bridge approach", 41.192, 29.104, {}),
+]
+
+# Analytic depth model: thalweg depth (m) at anchors along the centreline, from the
+# published figures in the design brief (midstream 36-124 m, mean about 65 m, deepest
+# about 110 m between Bebek and Kandilli, shallow southern sill region about 36-40 m,
+# northern part 60-70 m).  An anchor is "south"/"north" (the centreline ends), a
+# place (its projection on the centreline) or a pair of places (mid-chainage).
+THALWEG = [
+    ("south", 45.0),
+    ("Kız Kulesi", 40.0),
+    ("Üsküdar", 36.0),
+    ("Beşiktaş", 42.0),
+    ("Ortaköy", 50.0),
+    ("Arnavutköy", 75.0),
+    ("Bebek", 95.0),
+    (("Bebek", "Kandilli"), 110.0),
+    ("Kandilli", 105.0),
+    ("Anadolu Hisarı", 90.0),
+    ("Fatih Sultan Mehmet Bridge", 80.0),
+    ("Kanlıca", 72.0),
+    ("Yeniköy", 66.0),
+    ("Tarabya", 63.0),
+    ("Büyükdere", 62.0),
+    ("Rumeli Kavağı", 70.0),
+    ("Yavuz Sultan Selim Bridge", 68.0),
+    ("north", 65.0),
+]
+SHORE_DEPTH_M = 5.0
+ASIYAN = (41.0795, 29.0545)   # Aşiyan, European shore south of Rumeli Hisarı (approx.)
+
+NORTH_LINE = (PLACE["Rumeli Feneri"], PLACE["Anadolu Feneri"])          # west, east
+SOUTH_LINE = (PLACE["Ahırkapı lighthouse"], PLACE["Kadıköy İnciburnu lighthouse"])
+# Search hints for the Golden Horn mouth wall (lat, lon): the wall runs from the
+# coast vertex nearest Sarayburnu to the Karaköy shore vertex that gives the
+# shortest wall lying in the water east of the Galata Bridge.
+SARAYBURNU_HINT = (41.0160, 28.9860)
+KARAKOY_SHORE_BOX = (28.9740, 28.9900, 41.0170, 41.0260)   # lon0, lon1, lat0, lat1
+GOLDEN_HORN_INSIDE = (41.0300, 28.9600)   # a point in the Golden Horn (lat, lon)
+
+TO_UTM = pyproj.Transformer.from_crs("EPSG:4326", "EPSG:32635", always_xy=True)
+TO_LL = pyproj.Transformer.from_crs("EPSG:32635", "EPSG:4326", always_xy=True)
+
+
+def utm(lat, lon):
+    x, y = TO_UTM.transform(lon, lat)
+    return np.array([x, y])
+
+
+def to_ll(x, y):
+    lon, lat = TO_LL.transform(x, y)
+    return [round(lon, DECIMALS), round(lat, DECIMALS)]
+
+
+def log(*a):
+    print(*a, flush=True)
+
+
+# ---------------------------------------------------------------- coastline
+
+def gmt_coast_segments():
+    """Shoreline segments (lon, lat) of all GSHHG levels inside REGION."""
+    w, e, s, n = REGION
+    cmd = ["gmt", "coast", f"-R{w}/{e}/{s}/{n}", "-Df", "-M", "-W", "-A0"]
+    # run GMT in a scratch folder: it leaves a gmt.history file where it runs
+    with tempfile.TemporaryDirectory() as tmp:
+        out = subprocess.run(cmd, check=True, capture_output=True, text=True, cwd=tmp).stdout
+        info = subprocess.run(cmd + ["-V"], capture_output=True, text=True, cwd=tmp).stderr
+    segs, cur = [], None
+    for line in out.splitlines():
+        if line.startswith(">"):
+            cur = []
+            segs.append(cur)
+        elif line.strip():
+            lon, lat = map(float, line.split()[:2])
+            cur.append((lon, lat))
+    segs = [s for s in segs if len(s) >= 2]
+    version = "?"
+    for line in info.splitlines():
+        if "GSHHG version" in line:
+            version = line.split("GSHHG version")[1].strip()
+    return segs, version, " ".join(cmd)
+
+
+def water_face(segs):
+    """The water face (lon/lat polygon) of the shoreline arrangement inside REGION."""
+    w, e, s, n = REGION
+    frame = box(w, s, e, n).boundary
+    lines = unary_union([LineString(sg) for sg in segs] + [frame])
+    probe = Point(0.5 * (NORTH_LINE[0][1] + NORTH_LINE[1][1]),
+                  0.5 * (NORTH_LINE[0][0] + NORTH_LINE[1][0]))
+    for face in polygonize(lines):
+        if face.contains(probe):
+            return face
+    raise SystemExit("no water face found")
+
+
+def project(geom):
+    return transform(lambda x, y, z=None: TO_UTM.transform(x, y), geom)
+
+
+# ---------------------------------------------------------------- small geometry helpers
+
+def unit(v):
+    return v / np.linalg.norm(v)
+
+
+def components(geom):
+    if geom.is_empty:
+        return []
+    if hasattr(geom, "geoms"):
+        out = []
+        for g in geom.geoms:
+            out.extend(components(g))
+        return out
+    return [geom]
+
+
+def line_components(geom):
+    return [g for g in components(geom) if g.geom_type == "LineString" and g.length > 1e-6]
+
+
+def snap_line(water, p, q):
+    """Where the line p-q meets the coast: the endpoints of the water crossing of the
+    (extended) line that contains the midpoint of p-q, ordered p-side first."""
+    d = unit(q - p)
+    long_line = LineString([p - 3000 * d, q + 3000 * d])
+    mid = Point(0.5 * (p + q))
+    for c in line_components(water.intersection(long_line)):
+        if c.distance(mid) < 1e-6:
+            a, b = np.array(c.coords[0]), np.array(c.coords[-1])
+            if np.dot(b - a, d) < 0:
+                a, b = b, a
+            return a, b
+    raise SystemExit("open-boundary line does not cross the water at its midpoint")
+
+
+def cut_keep(poly, a, b, keep):
+    """Split poly along the straight segment a-b (endpoints on its boundary) and
+    return the piece containing the point keep."""
+    d = unit(b - a)
+    cutter = LineString([a - 0.5 * d, b + 0.5 * d])
+    pieces = list(split(poly, cutter).geoms)
+    if len(pieces) != 2:
+        raise SystemExit("cut does not separate the polygon in two")
+    for piece in pieces:
+        if piece.contains(keep):
+            return piece
+    raise SystemExit("cut failed")
+
+
+def ring_xy(ring, tol=1e-6):
+    """Ring vertices without the closing repeat and without repeated points."""
+    c = np.array(ring.coords)[:-1]
+    keep = [0]
+    for i in range(1, len(c)):
+        if np.linalg.norm(c[i] - c[keep[-1]]) > tol:
+            keep.append(i)
+    if len(keep) > 1 and np.linalg.norm(c[keep[-1]] - c[keep[0]]) <= tol:
+        keep.pop()
+    return c[keep].copy()
+
+
+def interior_angles(xy):
+    """Water-side angles (deg) at the vertices of a ring with water on the left
+    (exterior counter-clockwise, holes clockwise)."""
+    prev = np.roll(xy, 1, axis=0)
+    nxt = np.roll(xy, -1, axis=0)
+    e1 = xy - prev
+    e2 = nxt - xy
+    turn = np.arctan2(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0],
+                      (e1 * e2).sum(axis=1))
+    return 180.0 - np.degrees(turn)
+
+
+def edge_lengths(xy):
+    return np.linalg.norm(np.roll(xy, -1, axis=0) - xy, axis=1)
+
+
+def seg_point_dist(p, a, b):
+    ab = b - a
+    t = np.clip(np.dot(p - a, ab) / max(np.dot(ab, ab), 1e-300), 0.0, 1.0)
+    return np.linalg.norm(p - (a + t * ab))
+
+
+def min_nonadjacent_clearance(rings):
+    """Smallest distance from a ring vertex to a ring edge not incident to it (any ring)."""
+    best = (math.inf, None)
+    edges = []
+    for ri, xy in enumerate(rings):
+        n = len(xy)
+        for i in range(n):
+            edges.append((ri, i, (i + 1) % n, xy[i], xy[(i + 1) % n]))
+    ea = np.array([e[3] for e in edges])
+    eb = np.array([e[4] for e in edges])
+    for ri, xy in enumerate(rings):
+        n = len(xy)
+        for i in range(n):
+            p = xy[i]
+            ab = eb - ea
+            t = np.clip(((p - ea) * ab).sum(1) / np.maximum((ab * ab).sum(1), 1e-300), 0, 1)
+            d = np.linalg.norm(ea + t[:, None] * ab - p, axis=1)
+            for k, e in enumerate(edges):
+                if e[0] == ri and (e[1] == i or e[2] == i):
+                    d[k] = math.inf
+            k = int(np.argmin(d))
+            if d[k] < best[0]:
+                best = (d[k], (ri, i, edges[k][1]))
+    return best
+
+
+def ring_vertex_index(xy, p, tol=1e-3):
+    d = np.linalg.norm(xy - p, axis=1)
+    i = int(np.argmin(d))
+    return i if d[i] < tol else None
+
+
+def angle_at(poly, p):
+    """Water-side angle (deg) of polygon poly at its boundary vertex p."""
+    ext = orient(poly, 1.0).exterior
+    xy = ring_xy(ext)
+    i = ring_vertex_index(xy, p)
+    if i is None:
+        raise ValueError("not a vertex")
+    return interior_angles(xy)[i]
+
+
+def coast_vertices_near(poly, p, radius):
+    out = []
+    for r in [poly.exterior] + list(poly.interiors):
+        xy = ring_xy(r)
+        d = np.linalg.norm(xy - p, axis=1)
+        out.extend(xy[d < radius])
+    return out
+
+
+def choose_cut(poly, cands_a, cands_b, keep, cost, min_angle=60.0, min_gap=30.0):
+    """Pick the straight cut a-b (a from cands_a, b from cands_b, all on the boundary
+    of poly) with the lowest cost(a, b) such that the segment lies in the water, the
+    kept piece has water-side angles >= min_angle at a and b, and no other coast vertex
+    comes closer than min_gap to the segment.  Returns (a, b, kept piece)."""
+    boundary_xy = np.vstack([ring_xy(r) for r in [poly.exterior] + list(poly.interiors)])
+    fat = poly.buffer(1e-6)
+    trials = sorted(((cost(a, b), i, j) for i, a in enumerate(cands_a)
+                     for j, b in enumerate(cands_b)), key=lambda t: t[:3])
+    for c, i, j in trials:
+        a, b = np.asarray(cands_a[i]), np.asarray(cands_b[j])
+        seg = LineString([a, b])
+        if seg.length < 1.0 or not fat.covers(seg):
+            continue
+        others = [q for q in boundary_xy
+                  if np.linalg.norm(q - a) > 1e-3 and np.linalg.norm(q - b) > 1e-3]
+        if min(seg.distance(Point(q)) for q in others) < min_gap:
+            continue
+        try:
+            piece = cut_keep(poly, a, b, keep)
+            piece = snap_vertices(piece, [a, b])
+            if min(angle_at(piece, a), angle_at(piece, b)) < min_angle:
+                continue
+        except (ValueError, SystemExit):
+            continue
+        return a, b, piece
+    raise SystemExit("no admissible cut found")
+
+
+def snap_vertices(poly, pts, tol=1e-3):
+    """Replace ring vertices within tol of one of pts by that exact point."""
+    def fix(ring):
+        xy = np.array(ring.coords)
+        for p in pts:
+            d = np.linalg.norm(xy - p, axis=1)
+            xy[d < tol] = p
+        return xy
+    return Polygon(fix(poly.exterior), [fix(r) for r in poly.interiors])
+
+
+def nearest_boundary_point(poly, p):
+    best = None
+    for r in [poly.exterior] + list(poly.interiors):
+        q = r.interpolate(r.project(Point(p)))
+        d = q.distance(Point(p))
+        if best is None or d < best[0]:
+            best = (d, np.array(q.coords[0]))
+    return best[1]
+
+
+# ---------------------------------------------------------------- ring simplification and cleaning
+
+def split_arcs(xy, fixed_idx):
+    """Split a closed ring (vertex array) into arcs between consecutive fixed vertices."""
+    f = sorted(fixed_idx)
+    arcs = []
+    n = len(xy)
+    for k, i in enumerate(f):
+        j = f[(k + 1) % len(f)]
+        idx = list(range(i, j + 1)) if j > i else list(range(i, n)) + list(range(0, j + 1))
+        arcs.append(xy[idx])
+    return arcs
+
+
+def join_arcs(arcs):
+    return np.vstack([a[:-1] for a in arcs])
+
+
+def douglas_peucker_ring(xy, fixed_idx, tol):
+    """Douglas-Peucker on every arc between fixed vertices (fixed vertices stay)."""
+    arcs = []
+    for a in split_arcs(xy, fixed_idx):
+        if len(a) > 2:
+            a = np.array(LineString(a).simplify(tol, preserve_topology=False).coords)
+        arcs.append(a)
+    return join_arcs(arcs)
+
+
+def is_fixed(p, fixed_pts):
+    return any(np.linalg.norm(p - q) < 1e-6 for q in fixed_pts)
+
+
+def ring_ok(xy, holes):
+    poly = Polygon(xy, holes)
+    return poly.is_valid
+
+
+def clean_ring(xy, fixed_pts, holes=(), min_angle=MIN_ANGLE_DEG, min_edge=MIN_EDGE_M,
+               min_clear=MIN_CLEARANCE_M, max_iter=10000):
+    """Remove ring vertices (never the fixed ones) until every water-side angle is
+    >= min_angle, every edge >= min_edge and every vertex is >= min_clear from the
+    non-adjacent edges, keeping the polygon valid.  Removing the tip of a spike or a
+    sliver fills a narrow creek or cuts off a thin pier; the worst offender goes first."""
+    xy = [np.asarray(p, float) for p in xy]
+    removed = 0
+    for _ in range(max_iter):
+        a = np.array(xy)
+        n = len(a)
+        ang = interior_angles(a)
+        edge = edge_lengths(a)
+        bad = []  # (severity, index of the vertex proposed for removal)
+        for i in range(n):
+            if ang[i] < min_angle:
+                bad.append((ang[i] / min_angle, i))
+            if edge[i] < min_edge:
+                bad.append((edge[i] / min_edge, i))
+                bad.append((edge[i] / min_edge, (i + 1) % n))
+        if not bad:
+            clr, where = min_nonadjacent_clearance([a] + [np.asarray(h) for h in holes])
+            if clr < min_clear and where[0] == 0:
+                i = where[1]
+                j = where[2]
+                bad = [(clr / min_clear, i), (clr / min_clear, j), (clr / min_clear, (j + 1) % n)]
+            else:
+                break
+        bad.sort(key=lambda t: (t[0], t[1]))
+        done = False
+        for _, i in bad:
+            cands = [i, (i - 1) % n, (i + 1) % n] if not is_fixed(a[i], fixed_pts) else \
+                [(i - 1) % n, (i + 1) % n]
+            for k in cands:
+                if is_fixed(a[k], fixed_pts):
+                    continue
+                trial = xy[:k] + xy[k + 1:]
+                if len(trial) >= 4 and ring_ok(np.array(trial), holes):
+                    xy = trial
+                    removed += 1
+                    done = True
+                    break
+            if done:
+                break
+        if not done:
+            raise SystemExit("ring cleaning stuck")
+    return np.array(xy), removed
+
+
+# ---------------------------------------------------------------- the water polygon
+
+def build_water():
+    segs, version, cmd = gmt_coast_segments()
+    if version != "2.3.7":
+        log(f"warning: GSHHG version {version}, the recorded source says 2.3.7")
+    full = project(water_face(segs))        # all water in REGION (seas, strait, Golden Horn)
+    keep = Point(0.5 * (utm(*PLACE["Rumeli Hisarı"]) + utm(*PLACE["Anadolu Hisarı"])))
+    if not full.contains(keep):
+        raise SystemExit("mid-strait probe is not in the water")
+
+    # Open boundaries: each end snapped to the coast near its lighthouse (GSHHG places
+    # some of them in the water), choosing the admissible cut closest to the lighthouses.
+    ends = {}
+    water = full
+    for key, (l1, l2) in (("south", SOUTH_LINE), ("north", NORTH_LINE)):
+        p, q = utm(*l1), utm(*l2)
+        ca = [nearest_boundary_point(water, p)] + coast_vertices_near(water, p, 800.0)
+        cb = [nearest_boundary_point(water, q)] + coast_vertices_near(water, q, 800.0)
+        a, b, water = choose_cut(water, ca, cb, keep,
+                                 lambda a, b: np.linalg.norm(a - p) + np.linalg.norm(b - q))
+        ends[key] = (a, b)
+        log(f"open-{key}: {to_ll(*a)} - {to_ll(*b)}, {np.linalg.norm(b - a):.0f} m; "
+            f"snapped {np.linalg.norm(a - p):.0f} m / {np.linalg.norm(b - q):.0f} m from the lighthouses")
+
+    # Golden Horn: a straight wall across its mouth, the shortest admissible one
+    # between the Sarayburnu tip and the Karaköy shore.
+    sh = utm(*SARAYBURNU_HINT)
+    ca = coast_vertices_near(water, sh, 400.0)
+    x0, y0 = TO_UTM.transform(KARAKOY_SHORE_BOX[0], KARAKOY_SHORE_BOX[2])
+    x1, y1 = TO_UTM.transform(KARAKOY_SHORE_BOX[1], KARAKOY_SHORE_BOX[3])
+    kbox = box(x0, y0, x1, y1)
+    cb = [q for q in ring_xy(water.exterior) if kbox.contains(Point(q))]
+    g1, g2, water = choose_cut(water, ca, cb, keep, lambda a, b: np.linalg.norm(a - b))
+    if water.contains(Point(utm(*GOLDEN_HORN_INSIDE))):
+        raise SystemExit("Golden Horn not excluded")
+    log(f"Golden Horn wall: {to_ll(*g1)} - {to_ll(*g2)}, {np.linalg.norm(g2 - g1):.0f} m")
+
+    sw, se = ends["south"]
+    nw, ne = ends["north"]
+    fixed = [sw, se, ne, nw, g2, g1]
+    water = orient(water, 1.0)
+    xy = ring_xy(water.exterior)
+    holes = [ring_xy(h) for h in water.interiors]
+    fi = [ring_vertex_index(xy, p) for p in fixed]
+    if None in fi:
+        raise SystemExit("fixed vertex lost")
+    raw_n = len(xy)
+    xy = douglas_peucker_ring(xy, fi, SIMPLIFY_TOLERANCE_M)
+    holes = [np.array(simplify_hole(h, SIMPLIFY_TOLERANCE_M)) for h in holes]
+    holes = [h for h in holes if len(h) >= 3 and Polygon(h).area > 5000.0]
+    xy, removed = clean_ring(xy, fixed, holes)
+    # start the ring at the south-west corner: ring[0]-ring[1] is the south open edge
+    i0 = ring_vertex_index(xy, sw)
+    xy = np.roll(xy, -i0, axis=0)
+    if ring_vertex_index(xy, se) != 1:
+        raise SystemExit("south open edge is not the first ring edge")
+
+    # round to the published lon/lat precision and go back to metres: every later
+    # step works on exactly the published polygon
+    ll_ext = [to_ll(*p) for p in xy]
+    ll_holes = [[to_ll(*p) for p in orient_hole(h)] for h in holes]
+    water = Polygon([utm(lat, lon) for lon, lat in ll_ext],
+                    [[utm(lat, lon) for lon, lat in h] for h in ll_holes])
+    if not water.is_valid:
+        raise SystemExit("water polygon invalid after rounding")
+    xy = ring_xy(water.exterior)
+    fixed = [xy[ring_vertex_index(xy, utm(*to_ll(*p)[::-1]), 0.05)] for p in fixed]
+    return dict(full=full, water=water, ll_ext=ll_ext, ll_holes=ll_holes, fixed=fixed,
+                raw_n=raw_n, removed=removed, cmd=cmd, version=version)
+
+
+def simplify_hole(h, tol):
+    c = np.vstack([h, h[:1]])
+    s = np.array(Polygon(c).exterior.simplify(tol, preserve_topology=True).coords)
+    return s[:-1]
+
+
+def orient_hole(h):
+    return h if Polygon(h).exterior.is_ccw is False else h[::-1]
+
+
+def arcs_of(water, fixed):
+    """European wall (NW .. Golden Horn wall .. SW), Asian wall (SE .. NE), both as
+    LineStrings in ring order, and the hole rings."""
+    sw, se, ne, nw = fixed[:4]
+    xy = ring_xy(water.exterior)
+    i_se, i_ne, i_nw = (ring_vertex_index(xy, p) for p in (se, ne, nw))
+    asia = xy[i_se:i_ne + 1]
+    europe = np.vstack([xy[i_nw:], xy[:1]])
+    holes = [LineString(np.vstack([ring_xy(h), ring_xy(h)[:1]])) for h in water.interiors]
+    return LineString(europe), LineString(asia), holes
+
+
+# ---------------------------------------------------------------- centreline
+
+def left_normal(t):
+    return np.array([-t[1], t[0]])
+
+
+def bisect(g, t0, t1, iters=60):
+    g0 = g(t0)
+    for _ in range(iters):
+        tm = 0.5 * (t0 + t1)
+        gm = g(tm)
+        if (gm < 0) == (g0 < 0):
+            t0, g0 = tm, gm
+        else:
+            t1 = tm
+    return 0.5 * (t0 + t1)
+
+
+def equidistant_on(f, p, n, max_shift=3000.0):
+    """Root of f on the line p + t n nearest to t = 0."""
+    g = lambda t: f(p + t * n)
+    g0 = g(0.0)
+    if g0 == 0.0:
+        return p
+    # f = dE - dA falls when moving towards Europe (+n); |grad f| <= 2
+    direction = 1.0 if g0 > 0 else -1.0
+    t = 0.0
+    while abs(t) < max_shift:
+        step = max(abs(g(t)) / 2.0, 0.5) * direction
+        if (g(t + step) < 0) != (g0 < 0):
+            return p + bisect(g, t, t + step) * n
+        t += step
+    raise SystemExit("no equidistant point found")
+
+
+def smooth_polyline(xy, sigma, pin_ends=True):
+    """Gaussian smoothing over arc length; the end points stay fixed (odd reflection)."""
+    xy = np.asarray(xy, float)
+    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(xy, axis=0), axis=1))])
+    n = len(xy)
+    k = max(1, int(np.searchsorted(s, 4 * sigma)))
+    k = min(k, n - 1)
+    # odd reflection about both ends
+    ext_xy = np.vstack([2 * xy[0] - xy[k:0:-1], xy, 2 * xy[-1] - xy[-2:-k - 2:-1]])
+    ext_s = np.concatenate([-s[k:0:-1], s, 2 * s[-1] - s[-2:-k - 2:-1]])
+    out = np.empty_like(xy)
+    for i in range(n):
+        w = np.exp(-0.5 * ((ext_s - s[i]) / sigma) ** 2)
+        out[i] = (w[:, None] * ext_xy).sum(0) / w.sum()
+    if pin_ends:
+        out[0], out[-1] = xy[0], xy[-1]
+    return out
+
+
+def resample(xy, spacing):
+    line = LineString(xy)
+    n = max(2, int(round(line.length / spacing)) + 1)
+    return np.array([line.interpolate(d).coords[0] for d in np.linspace(0.0, line.length, n)])
+
+
+def trace_centreline(water, fixed, europe, asia, step=50.0):
+    sw, se, ne, nw = fixed[:4]
+    f = lambda p: europe.distance(Point(p)) - asia.distance(Point(p))
+    start = sw + bisect(lambda t: f(sw + t * (se - sw)), 0.0, 1.0) * (se - sw)
+    end = nw + bisect(lambda t: f(nw + t * (ne - nw)), 0.0, 1.0) * (ne - nw)
+    north_n = -left_normal(unit(ne - nw))         # points into the strait (south)
+    pts = [start]
+    h = left_normal(unit(se - sw))                # into the strait (north)
+    for _ in range(5000):
+        p = pts[-1]
+        pred = p + step * h
+        q = equidistant_on(f, pred, left_normal(h))
+        if np.dot(q - nw, north_n) < step:        # within one step of the north edge
+            break
+        h = unit(q - p)
+        pts.append(q)
+    pts.append(end)
+    return np.array(pts)
+
+
+def chainages(xy):
+    return np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(xy, axis=0), axis=1))])
+
+
+def tangents(xy):
+    t = np.gradient(xy, axis=0)
+    return t / np.linalg.norm(t, axis=1)[:, None]
+
+
+# ---------------------------------------------------------------- cross-sections
+
+class Axis:
+    """The centreline with chainage in UTM metres."""
+
+    def __init__(self, xy):
+        self.xy = np.asarray(xy)
+        self.line = LineString(self.xy)
+        self.length = self.line.length
+
+    def at(self, s):
+        return np.array(self.line.interpolate(min(max(s, 0.0), self.length)).coords[0])
+
+    def tangent(self, s, window=None):
+        window = SECTION_WINDOW_M if window is None else window
+        a = self.at(max(0.0, s - window))
+        b = self.at(min(self.length, s + window))
+        return unit(b - a)
+
+    def project(self, p):
+        return self.line.project(Point(p))
+
+
+def rot(v, deg):
+    a = math.radians(deg)
+    return np.array([v[0] * math.cos(a) - v[1] * math.sin(a),
+                     v[0] * math.sin(a) + v[1] * math.cos(a)])
+
+
+def crossing(water, p, n):
+    """Water crossing of the line through p along n that contains p: (european end,
+    asian end) with +n pointing to Europe, or None."""
+    big = LineString([p - 8000.0 * n, p + 8000.0 * n])
+    for comp in line_components(water.intersection(big)):
+        if comp.distance(Point(p)) < 1e-6:
+            a, b = np.array(comp.coords[0]), np.array(comp.coords[-1])
+            if np.dot(a - b, n) < 0:
+                a, b = b, a
+            return a, b
+    return None
+
+
+def shore_to_shore(water, full, p, n, exts=(50.0, 30.0, 20.0)):
+    """A straight segment through p along n from land to land crossing the water
+    exactly once (also in the unclipped GSHHG water), or None."""
+    cr = crossing(water, p, n)
+    if cr is None:
+        return None
+    eu, asia = cr
+    for ext in exts:
+        a, b = eu + ext * n, asia - ext * n
+        seg = LineString([a, b])
+        if full.contains(Point(a)) or full.contains(Point(b)):
+            continue
+        if len(line_components(water.intersection(seg))) != 1:
+            continue
+        if len(line_components(full.intersection(seg))) != 1:
+            continue
+        return dict(seg=seg, a=a, b=b, wet=LineString([eu, asia]), ext=ext)
+    return None
+
+
+def wet_part(water, seg):
+    return line_components(water.intersection(seg))[0]
+
+
+def shore_positions(sec, europe, asia):
+    """Positions of a section's wet ends along the European wall (NW->SW) and the
+    Asian wall (SE->NE)."""
+    eu, asia_end = np.array(sec["wet"].coords[0]), np.array(sec["wet"].coords[-1])
+    return europe.project(Point(eu)), asia.project(Point(asia_end))
+
+
+def ordered(prev, cur, gap):
+    """True if section cur lies north of section prev on both shores (by >= gap):
+    then the two do not cross inside the water."""
+    return cur[0] < prev[0] - gap and cur[1] > prev[1] + gap
+
+
+SHORE_GAP_M = 20.0   # minimum spacing of consecutive section ends along each shore
+MAX_SKEW_DEG = 50    # largest rotation of a section away from the perpendicular
+
+
+def build_stations(water, full, axis, fixed, europe, asia):
+    sw, se, ne, nw = fixed[:4]
+    out = []
+    for k, (name, anchor, shift) in enumerate(STATIONS):
+        found = None
+        prev = out[-1]["pos"] if out else (europe.length + 1e9, -1e9)
+        if anchor in ("south", "north"):
+            if anchor == "south":
+                d = unit(se - sw)
+                inward = left_normal(d)
+                base = sw
+            else:
+                d = unit(ne - nw)
+                inward = -left_normal(d)
+                base = nw
+            for off in [shift + o for o in (0, 25, -25, 50, -50, 75, -75, 100, -100)]:
+                a0 = base + off * inward - 10000 * d
+                b0 = base + off * inward + 10000 * d
+                x = axis.line.intersection(LineString([a0, b0]))
+                if x.is_empty or x.geom_type != "Point":
+                    continue
+                p = np.array(x.coords[0])
+                n = d if np.dot(d, left_normal(axis.tangent(axis.project(p)))) > 0 else -d
+                sec = shore_to_shore(water, full, p, n)
+                if sec and ordered(prev, shore_positions(sec, europe, asia), SHORE_GAP_M):
+                    perp = left_normal(axis.tangent(axis.project(p)))
+                    skew = math.degrees(math.atan2(perp[0] * n[1] - perp[1] * n[0], np.dot(perp, n)))
+                    found = dict(sec, s=axis.project(p), skew=skew, shift_m=float(off))
+                    break
+        else:
+            s0 = axis.project(utm(*PLACE[anchor])) + shift
+            trials = sorted(((abs(ds) / 100.0 + abs(da) / 5.0, ds, da)
+                             for ds in range(-600, 601, 50) for da in range(-30, 31, 3)))
+            for _, ds, da in trials:
+                s = s0 + ds
+                p = axis.at(s)
+                n = rot(left_normal(axis.tangent(s)), da)
+                sec = shore_to_shore(water, full, p, n)
+                if sec and ordered(prev, shore_positions(sec, europe, asia), SHORE_GAP_M):
+                    found = dict(sec, s=s, skew=float(da), shift_m=float(shift + ds))
+                    break
+        if found is None:
+            raise SystemExit(f"no admissible station line at {name}")
+        found["pos"] = shore_positions(found, europe, asia)
+        found["name"] = name
+        found["index"] = k
+        out.append(found)
+    for a, b in zip(out, out[1:]):
+        if not a["s"] < b["s"] or a["wet"].intersects(b["wet"]):
+            raise SystemExit("stations out of order or crossing")
+    return out
+
+
+def build_checklines(water, full, axis, stations, europe, asia, spacing=250.0, margin=50.0):
+    """Checklines every `spacing` metres of chainage strictly inside each region, each
+    through the centreline point at its chainage and as near to perpendicular as the
+    shores allow.  Within a region the rotations away from the perpendicular are chosen
+    together (dynamic programming, least sum of squared rotations) so that the shore
+    ends of the checklines and of the two stations follow each other along both
+    shores; then no two of them cross inside the water, and each runs from land to
+    land across the water once (around the Golden Horn mouth they pivot on the
+    Sarayburnu and Karaköy corners)."""
+    rots = sorted(range(-MAX_SKEW_DEG, MAX_SKEW_DEG + 1), key=lambda v: (abs(v), v))
+    lines = []
+    for i in range(len(stations) - 1):
+        s_a, s_b = stations[i]["s"], stations[i + 1]["s"]
+        svals = []
+        s = s_a + spacing
+        while s < s_b - margin:
+            svals.append(s)
+            s += spacing
+        if not svals:
+            continue
+        cands = []
+        for s in svals:
+            p = axis.at(s)
+            n0 = left_normal(axis.tangent(s))
+            row = []
+            for da in rots:
+                sec = shore_to_shore(water, full, p, rot(n0, da))
+                if sec:
+                    row.append(dict(sec, s=s, skew=float(da), region=i,
+                                    pos=shore_positions(sec, europe, asia)))
+            cands.append(row)
+        # dynamic programming over the checklines of the region
+        start, end = stations[i]["pos"], stations[i + 1]["pos"]
+        cost = [[(c["skew"] ** 2 if ordered(start, c["pos"], SHORE_GAP_M) else math.inf, -1)
+                 for c in cands[0]]]
+        for k in range(1, len(cands)):
+            row = []
+            for c in cands[k]:
+                best = (math.inf, -1)
+                for j, pc in enumerate(cands[k - 1]):
+                    if cost[k - 1][j][0] < best[0] and ordered(pc["pos"], c["pos"], SHORE_GAP_M):
+                        best = (cost[k - 1][j][0], j)
+                row.append((best[0] + c["skew"] ** 2, best[1]))
+            cost.append(row)
+        last = [(cost[-1][j][0], j) for j, c in enumerate(cands[-1])
+                if ordered(c["pos"], end, SHORE_GAP_M)]
+        if not last or min(last)[0] == math.inf:
+            raise SystemExit(f"no admissible checklines in region {i}")
+        j = min(last)[1]
+        chosen = []
+        for k in range(len(cands) - 1, -1, -1):
+            chosen.append(cands[k][j])
+            j = cost[k][j][1]
+        chosen.reverse()
+        for k, c in enumerate(chosen):
+            c["index"] = k
+        lines.extend(chosen)
+    return lines
+
+
+def build_regions(water, axis, stations):
+    pieces = [water]
+    for st in stations:
+        nxt = []
+        for piece in pieces:
+            nxt.extend(split(piece, st["seg"]).geoms)
+        pieces = nxt
+    if len(pieces) != len(stations) + 1:
+        raise SystemExit(f"stations cut the water into {len(pieces)} pieces")
+    regions = {}
+    for piece in pieces:
+        inside = axis.line.intersection(piece)
+        mids = [axis.project(np.array(g.interpolate(0.5, normalized=True).coords[0]))
+                for g in line_components(inside)]
+        if not mids:
+            raise SystemExit("region piece without centreline")
+        sm = max(mids, key=lambda v: v)
+        for i in range(len(stations) - 1):
+            if stations[i]["s"] < sm < stations[i + 1]["s"]:
+                regions.setdefault(i, []).append(piece)
+    if sorted(regions) != list(range(len(stations) - 1)):
+        raise SystemExit("regions incomplete")
+    return {i: unary_union(p) for i, p in regions.items()}
+
+
+# ---------------------------------------------------------------- routes
+
+def smooth_series(s, v, sigma):
+    out = np.empty_like(v)
+    for i in range(len(v)):
+        w = np.exp(-0.5 * ((s - s[i]) / sigma) ** 2)
+        out[i] = (w * v).sum() / w.sum()
+    return out
+
+
+class Walls:
+    def __init__(self, europe, asia, holes):
+        self.lines = [europe, asia] + list(holes)
+
+    def dist(self, p):
+        q = Point(p)
+        return min(g.distance(q) for g in self.lines)
+
+
+def build_lane(water, walls, axis, widths, side, fixed, spacing=100.0, clearance=100.0):
+    """Lane mid-line: the centreline offset by a quarter of the (smoothed) local width
+    to the east (side=-1, northbound) or west (side=+1, southbound), smoothed and
+    resampled every `spacing` metres; where it would come closer than `clearance`
+    (or 60 % of the centreline's own clearance, where the strait is too narrow) to a
+    wall, the offset is lowered there by a smooth dip and the lane rebuilt.  Both
+    ends lie on the open boundaries."""
+    sw, se, ne, nw = fixed[:4]
+    c = axis.xy
+    s = chainages(c)
+    off = smooth_series(s, widths / 4.0, LANE_OFFSET_SIGMA_M)
+    normals = np.array([left_normal(axis.tangent(v, 150.0)) for v in s])
+    south_dir = unit(sw - se) if side > 0 else unit(se - sw)
+    north_dir = unit(nw - ne) if side > 0 else unit(ne - nw)
+
+    def construct(off):
+        pts = c + side * off[:, None] * normals
+        pts[0] = c[0] + off[0] * south_dir
+        pts[-1] = c[-1] + off[-1] * north_dir
+        return resample(smooth_polyline(pts, LANE_SIGMA_M), spacing)
+
+    for _ in range(100):
+        pts = construct(off)
+        worst = []
+        for p in pts[1:-1]:
+            d = walls.dist(p)
+            sp = axis.project(p)
+            target = min(clearance, 0.6 * walls.dist(axis.at(sp)))
+            if d < target - 0.5:
+                worst.append((target - d, sp))
+        if not worst:
+            break
+        for deficit, sp in worst:
+            off = off - 0.5 * deficit * np.exp(-0.5 * ((s - sp) / 300.0) ** 2)
+        off = np.maximum(off, 0.0)
+    else:
+        raise SystemExit("lane clearance not reached")
+    if not water.buffer(1e-6).covers(LineString(pts)):
+        raise SystemExit("lane leaves the water")
+    return pts
+
+
+def douglas_peucker_count(xy, count):
+    """Douglas-Peucker simplification of a polyline to exactly `count` vertices
+    (bisection on the tolerance)."""
+    lo, hi = 0.0, 5000.0
+    best = None
+    for _ in range(100):
+        tol = 0.5 * (lo + hi)
+        simp = np.array(LineString(xy).simplify(tol, preserve_topology=False).coords)
+        if len(simp) == count:
+            best = (tol, simp)
+            break
+        if len(simp) > count:
+            lo = tol
+        else:
+            hi = tol
+    if best is None:
+        raise SystemExit("no Douglas-Peucker tolerance gives the manoeuvre points")
+    return best
+
+
+def bearing(v):
+    return math.degrees(math.atan2(v[0], v[1])) % 360.0
+
+
+def turn(h1, h2):
+    return (h2 - h1 + 180.0) % 360.0 - 180.0
+
+
+# ---------------------------------------------------------------- depth model
+
+def thalweg_table(axis):
+    rows = []
+    for anchor, depth in THALWEG:
+        if anchor == "south":
+            s = 0.0
+        elif anchor == "north":
+            s = axis.length
+        elif isinstance(anchor, tuple):
+            s = 0.5 * sum(axis.project(utm(*PLACE[a])) for a in anchor)
+        else:
+            s = axis.project(utm(*PLACE[anchor]))
+        rows.append((round(s), depth, anchor if isinstance(anchor, str) else "–".join(anchor)))
+    for a, b in zip(rows, rows[1:]):
+        if not a[0] < b[0]:
+            raise SystemExit(f"thalweg anchors out of order: {a} {b}")
+    return rows
+
+
+def interp(table, s):
+    xs = [t[0] for t in table]
+    ys = [t[1] for t in table]
+    return float(np.interp(s, xs, ys))
+
+
+def model_depth(p, axis, walls, thalweg, width):
+    """The documented analytic depth: shore + (T(s) - shore)(2r - r^2)."""
+    s = axis.project(p)
+    t = interp(thalweg, s)
+    w = interp(width, s)
+    r = min(1.0, walls.dist(p) / (0.5 * w))
+    return SHORE_DEPTH_M + (t - SHORE_DEPTH_M) * (2 * r - r * r), s, r
+
+
+# ---------------------------------------------------------------- output
+
+def ll_coords(xy):
+    return [to_ll(*p) for p in xy]
+
+
+def feature(gtype, coords, props):
+    return {"type": "Feature", "properties": props,
+            "geometry": {"type": gtype, "coordinates": coords}}
+
+
+def polygon_coords(poly):
+    ext = orient(poly, 1.0)
+    rings = [ext.exterior] + list(ext.interiors)
+    return [ll_coords(np.array(r.coords)) for r in rings]
+
+
+def geom_feature(geom, props):
+    if geom.geom_type == "Polygon":
+        return feature("Polygon", polygon_coords(geom), props)
+    return feature("MultiPolygon", [polygon_coords(g) for g in geom.geoms], props)
+
+
+def fc_text(features):
+    body = ",\n".join(json.dumps(f, ensure_ascii=False, separators=(", ", ": "))
+                      for f in features)
+    return '{"type": "FeatureCollection", "features": [\n' + body + "\n]}\n"
+
+
+def write_all(outdir, texts):
+    tmp = []
+    for name, text in texts.items():
+        path = os.path.join(outdir, name)
+        with open(path + ".tmp", "w", encoding="utf-8") as f:
+            f.write(text)
+        tmp.append(path)
+    for path in tmp:
+        os.replace(path + ".tmp", path)
+
+
+# ---------------------------------------------------------------- main
+
+def rounded(xy):
+    """Coordinates as published (lon/lat, DECIMALS) and back in metres."""
+    return np.array([utm(lat, lon) for lon, lat in ll_coords(xy)])
+
+
+LAST = {}   # the objects of the last run, for interactive inspection
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(
+        description="Regenerate the Bosphorus geometry files of this folder (water.geojson, "
+                    "routes.geojson, stations.geojson, regions.geojson, checklines.geojson, "
+                    "manoeuvre_points.geojson, places.geojson, bathymetry.json) from GSHHG "
+                    "full resolution via `gmt coast`. Needs gmt, gmt-gshhg-full, numpy, "
+                    "shapely and pyproj; the output is deterministic.")
+    ap.add_argument("--outdir", default=HERE, help="where to write the files [%(default)s]")
+    ap.add_argument("--preview", metavar="PNG",
+                    help="also render a preview picture to PNG (needs matplotlib); not data")
+    args = ap.parse_args(argv)
+
+    # ---- water
+    w = build_water()
+    water, full, fixed = w["water"], w["full"], w["fixed"]
+    sw, se, ne, nw, g2, g1 = fixed
+    europe, asia, holes = arcs_of(water, fixed)
+    walls = Walls(europe, asia, holes)
+    rings = [ring_xy(water.exterior)] + [ring_xy(h) for h in water.interiors]
+    ang = np.concatenate([interior_angles(r) for r in rings])
+    edge = np.concatenate([edge_lengths(r) for r in rings])
+    clear, _ = min_nonadjacent_clearance(rings)
+    from shapely.ops import nearest_points
+    pa, pb = nearest_points(europe, asia)
+    narrow = pa.distance(pb)
+    area_km2 = water.area / 1e6
+    log(f"GSHHG {w['version']}: {w['cmd']}")
+    log(f"water ring: {len(rings[0])} vertices ({w['raw_n']} before simplification, "
+        f"{w['removed']} removed by cleaning), {len(rings) - 1} holes, valid {water.is_valid}")
+    log(f"  area {area_km2:.3f} km2, min angle {ang.min():.1f} deg, min edge {edge.min():.1f} m, "
+        f"min vertex-edge clearance {clear:.1f} m")
+    log(f"  narrowest width {narrow:.0f} m between {to_ll(*pa.coords[0])} and {to_ll(*pb.coords[0])}")
+    if not (water.is_valid and ang.min() >= MIN_ANGLE_DEG and edge.min() >= MIN_EDGE_M
+            and clear >= MIN_CLEARANCE_M):
+        raise SystemExit("water ring fails the quality limits")
+
+    # ---- centreline
+    raw = trace_centreline(water, fixed, europe, asia)
+    cl = resample(smooth_polyline(raw, 200.0), 100.0)
+    cl = rounded(cl)
+    axis = Axis(cl)
+    de = np.array([europe.distance(Point(p)) for p in cl])
+    da = np.array([asia.distance(Point(p)) for p in cl])
+    asym = np.abs(de - da) / (de + da)
+    hd = [bearing(t) for t in tangents(cl)]
+    dh = max(abs(turn(a, b)) for a, b in zip(hd, hd[1:]))
+    log(f"centreline: {axis.length:.0f} m, {len(cl)} vertices, max |dE-dA|/(dE+dA) {asym.max():.2f}, "
+        f"max heading change per vertex {dh:.1f} deg")
+    widths = np.array([2.0 * walls.dist(p) for p in cl])
+    s_cl = chainages(cl)
+    width_table = [[round(s, 1), round(v, 1)] for s, v in zip(s_cl, widths)]
+
+    # ---- lanes
+    nb = rounded(build_lane(water, walls, axis, widths, -1, fixed))
+    sb = rounded(build_lane(water, walls, axis, widths, +1, fixed))
+    fat = water.buffer(0.01)
+    for name, lane in (("northbound", nb), ("southbound", sb)):
+        d = np.array([walls.dist(p) for p in lane])
+        hl = [bearing(v) for v in np.diff(lane, axis=0)]
+        dl = max(abs(turn(a, b)) for a, b in zip(hl, hl[1:]))
+        log(f"{name}: {LineString(lane).length:.0f} m, {len(lane)} vertices, min clearance "
+            f"{d.min():.0f} m, max heading change per vertex {dl:.1f} deg, "
+            f"inside {fat.covers(LineString(lane))}")
+
+    # ---- stations, regions, checklines
+    stations = build_stations(water, full, axis, fixed, europe, asia)
+    for st in stations:
+        log(f"station {st['index']:2d} {st['name']:14s} chainage {st['s']:8.0f} m, "
+            f"width {st['wet'].length:5.0f} m, skew {st['skew']:5.1f} deg")
+    regions = build_regions(water, axis, stations)
+    checklines = build_checklines(water, full, axis, stations, europe, asia)
+    for i in range(len(stations) - 1):
+        cs = [c for c in checklines if c["region"] == i]
+        log(f"region {i} {REGION_NAMES[i]}: {regions[i].area / 1e6:.3f} km2, {len(cs)} checklines, "
+            f"max skew {max([abs(c['skew']) for c in cs] or [0]):.0f} deg")
+
+    # ---- manoeuvre points
+    tol, legs = douglas_peucker_count(cl, len(MANOEUVRE_POINTS) + 2)
+    mpoints = []
+    for k in range(1, len(legs) - 1):
+        name, lat, lon, extra = MANOEUVRE_POINTS[k - 1]
+        p = legs[k]
+        if np.linalg.norm(p - utm(lat, lon)) > 1500.0:
+            raise SystemExit(f"manoeuvre point {k - 1} is not near {name}")
+        t = turn(bearing(legs[k] - legs[k - 1]), bearing(legs[k + 1] - legs[k]))
+        mpoints.append((p, name, t, extra))
+    log(f"manoeuvre points (Douglas-Peucker tolerance {tol:.0f} m): " +
+        ", ".join(f"{m[1]} {abs(m[2]):.0f}" for m in mpoints))
+
+    # ---- depth model
+    thalweg = thalweg_table(axis)
+    ts = np.linspace(0, axis.length, 2001)
+    tmean = float(np.mean([interp(thalweg, s) for s in ts]))
+    log("thalweg: " + ", ".join(f"{s}:{d:g}" for s, d, _ in thalweg) + f"; mean {tmean:.1f} m")
+    checks = []
+    for label, lane, place, quoted in (("off İnciburnu, northbound route", nb,
+                                         PLACE["Kadıköy İnciburnu lighthouse"], 18.0),
+                                        ("off Aşiyan, southbound route", sb, ASIYAN, 13.0)):
+        q = utm(*place)
+        i = int(np.argmin([np.linalg.norm(p - q) for p in lane]))
+        z, s, r = model_depth(lane[i], axis, walls, thalweg, width_table)
+        # distance off the shore at which the model gives the quoted depth there
+        t, wdt = interp(thalweg, s), interp(width_table, s)
+        x = (quoted - SHORE_DEPTH_M) / (t - SHORE_DEPTH_M)
+        rq = 1.0 - math.sqrt(max(0.0, 1.0 - x))
+        checks.append((label, z, quoted, rq * wdt / 2, s, walls.dist(lane[i])))
+        log(f"model depth {label}: {z:.1f} m at chainage {s:.0f} m, {walls.dist(lane[i]):.0f} m "
+            f"off the wall (r = {r:.2f}); the quoted {quoted:g} m occurs {rq * wdt / 2:.0f} m off the wall")
+
+    # ---- write
+    texts = {}
+    ring_ll = polygon_coords(water)
+    ext_ll = ring_ll[0]
+    i_ne = ext_ll.index(to_ll(*ne))
+    i_nw = ext_ll.index(to_ll(*nw))
+    if ext_ll[0] != to_ll(*sw) or ext_ll[1] != to_ll(*se) or i_nw != i_ne + 1:
+        raise SystemExit("open edges are not single ring edges")
+    gh = (f"The Golden Horn is excluded: its mouth is closed by a straight wall (one ring edge) "
+          f"from the Sarayburnu tip {to_ll(*g1)} to the Karaköy shore {to_ll(*g2)} "
+          f"([lon, lat]), {np.linalg.norm(g2 - g1):.0f} m long.")
+    water_props = {
+        "role": "water", "name": "Bosphorus (Strait of Istanbul) water area",
+        "source": SOURCE, "licence": LICENCE,
+        "simplify_tolerance_m": SIMPLIFY_TOLERANCE_M, "area_km2": round(area_km2, 3),
+        "golden_horn": gh, "golden_horn_wall": [to_ll(*g1), to_ll(*g2)],
+        "vertices": len(rings[0]), "min_angle_deg": round(float(ang.min()), 1),
+        "min_edge_m": round(float(edge.min()), 1), "narrowest_width_m": round(narrow),
+        "crs": "WGS84 lon/lat; metric work in UTM 35N (EPSG:32635)",
+    }
+    texts["water.geojson"] = fc_text([
+        feature("Polygon", ring_ll, water_props),
+        feature("LineString", [ext_ll[i_ne], ext_ll[i_nw]],
+                {"role": "open-north", "name": "Black Sea open boundary (Rumeli Feneri–Anadolu Feneri)",
+                 "ring_vertices": [i_ne, i_nw]}),
+        feature("LineString", [ext_ll[0], ext_ll[1]],
+                {"role": "open-south", "name": "Marmara open boundary (Ahırkapı–Kadıköy İnciburnu)",
+                 "ring_vertices": [0, 1]}),
+    ])
+    lane_src = ("constructed lane mid-line following the TSS rule (keep to starboard: northbound "
+                "on the Asian/east side, southbound on the European/west side; axis ~025°/205°): "
+                "the centreline offset by a quarter of the local width, smoothed; "
+                "not the official TSS coordinates")
+    texts["routes.geojson"] = fc_text([
+        feature("LineString", ll_coords(cl),
+                {"role": "centreline", "name": "Bosphorus centreline (south to north)",
+                 "source": "constructed: line equidistant from the two shores, smoothed "
+                           "(Gaussian, 200 m), vertices every ~100 m; chainage origin of all data",
+                 "length_m": round(axis.length, 1)}),
+        feature("LineString", ll_coords(nb),
+                {"role": "northbound", "name": "Northbound lane mid-line (south to north)",
+                 "source": lane_src, "length_m": round(LineString(nb).length, 1)}),
+        feature("LineString", ll_coords(sb[::-1]),
+                {"role": "southbound", "name": "Southbound lane mid-line (north to south)",
+                 "source": lane_src, "length_m": round(LineString(sb).length, 1)}),
+    ])
+    texts["stations.geojson"] = fc_text([
+        feature("LineString", ll_coords(np.array(st["seg"].coords)),
+                {"index": st["index"], "name": st["name"], "chainage_m": round(st["s"], 1),
+                 "width_m": round(st["wet"].length, 1), "skew_deg": round(st["skew"], 1)})
+        for st in stations])
+    texts["regions.geojson"] = fc_text([
+        geom_feature(regions[i], {"index": i, "name": REGION_NAMES[i], "station_south": i,
+                                  "station_north": i + 1,
+                                  "chainage_south_m": round(stations[i]["s"], 1),
+                                  "chainage_north_m": round(stations[i + 1]["s"], 1),
+                                  "area_km2": round(regions[i].area / 1e6, 3)})
+        for i in range(len(stations) - 1)])
+    texts["checklines.geojson"] = fc_text([
+        feature("LineString", ll_coords(np.array(c["seg"].coords)),
+                {"region": c["region"], "index": c["index"], "chainage_m": round(c["s"], 1),
+                 "width_m": round(c["wet"].length, 1), "skew_deg": c["skew"]})
+        for c in checklines])
+    mfeat = []
+    for k, (p, name, t, extra) in enumerate(mpoints):
+        props = {"index": k, "name": name, "turn_deg": round(abs(t)),
+                 "turn_northbound": "starboard" if t > 0 else "port",
+                 "chainage_m": round(axis.project(p), 1)}
+        props.update(extra)
+        mfeat.append(feature("Point", to_ll(*p), props))
+    texts["manoeuvre_points.geojson"] = fc_text(mfeat)
+    texts["places.geojson"] = fc_text([
+        feature("Point", [lon, lat], {"name": name, "kind": kind})
+        for name, lat, lon, kind in PLACES])
+    bathy = {
+        "model": "thalweg-parabolic",
+        "label": "analytic depth model from published figures, not surveyed bathymetry",
+        "thalweg": [[s, d] for s, d, _ in thalweg],
+        "shore_depth_m": SHORE_DEPTH_M,
+        "cross_shape": "parabolic",
+        "sources": [
+            "bogaz design brief section 3 (published figures on the Bosphorus): midstream depth "
+            "36-124 m, mean ~65 m, deepest ~110 m between Kandilli and Bebek, shallower toward "
+            "the south; 18 m off Kadıköy İnciburnu on the northbound route, 13 m off Aşiyan on "
+            "the southbound route",
+            "walls, widths and chainage from water.geojson and the routes.geojson centreline "
+            "(" + SOURCE + ")",
+        ],
+        "formula": "depth = shore_depth_m + (T(s) - shore_depth_m) * (2 r - r^2), "
+                   "r = min(1, d_wall / (W(s) / 2)); s = chainage of the point's nearest point "
+                   "on the centreline, T and W linear in s between table rows and constant "
+                   "beyond the ends, d_wall = distance to the nearest wall edge of water.geojson "
+                   "(not the open edges); all lengths in UTM 35N (EPSG:32635) metres",
+        "thalweg_anchors": [a for _, _, a in thalweg],
+        "width_definition": "W(s) = twice the distance from the centreline point at chainage s "
+                            "to the nearest wall (the diameter of the largest wall-free circle "
+                            "centred on the centreline), one row per centreline vertex",
+        "width": width_table,
+        "thalweg_mean_m": round(tmean, 1),
+        "checks": [{"where": c[0], "model_depth_m": round(c[1], 1), "quoted_depth_m": c[2],
+                    "quoted_depth_off_wall_m": round(c[3]), "chainage_m": round(c[4]),
+                    "route_off_wall_m": round(c[5])} for c in checks],
+    }
+    text = json.dumps(bathy, ensure_ascii=False, indent=1)
+    text = re.sub(r"\[\s+(-?[0-9.eE+-]+),\s+(-?[0-9.eE+-]+)\s+\]", r"[\1, \2]", text)
+    texts["bathymetry.json"] = text + "\n"
+    write_all(args.outdir, texts)
+    LAST.update(water=water, full=full, cl=cl, nb=nb, sb=sb, stations=stations,
+                checklines=checklines, regions=regions, mpoints=mpoints, fixed=fixed,
+                axis=axis, walls=walls, thalweg=thalweg, width_table=width_table)
+    log("wrote " + ", ".join(sorted(texts)))
+    if args.preview:
+        render_preview(args.preview, water, full, cl, nb, sb, stations, checklines, regions,
+                       mpoints, fixed)
+        log(f"preview: {args.preview}")
+    return 0
+
+
+# ---------------------------------------------------------------- preview (not data)
+
+def render_preview(path, water, full, cl, nb, sb, stations, checklines, regions, mpoints, fixed,
+                   views=None, figsize=(20, 16)):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    views = views or [("whole strait", None),
+             ("southern entrance and Golden Horn mouth", (665800, 4539500, 671800, 4546500)),
+             ("Bebek, Kandilli and the Hisars", (670600, 4547000, 674600, 4552200)),
+             ("Yeniköy, Tarabya and Büyükdere", (670500, 4552000, 676500, 4560500))]
+    fig = plt.figure(figsize=figsize)
+    if len(views) == 4:
+        axs = [fig.add_axes([0.01, 0.02, 0.36, 0.96])] + \
+            [fig.add_axes([0.38 + 0.31 * (k % 2), 0.52 - 0.5 * (k // 2), 0.30, 0.46])
+             for k in range(3)]
+    else:
+        axs = [fig.add_subplot(1, len(views), k + 1) for k in range(len(views))]
+    colours = plt.cm.tab10(np.arange(10))
+    for ax, (title, lim) in zip(axs, views):
+        fx = np.array(full.exterior.coords)
+        ax.fill(fx[:, 0], fx[:, 1], color="#dde8f0", zorder=0)
+        for i, g in regions.items():
+            for poly in components(g):
+                x = np.array(poly.exterior.coords)
+                ax.fill(x[:, 0], x[:, 1], color=colours[i], alpha=0.25, lw=0, zorder=1)
+        x = np.array(water.exterior.coords)
+        ax.plot(x[:, 0], x[:, 1], "-", color="navy", lw=0.8, zorder=2)
+        if lim is not None:
+            ax.plot(x[:, 0], x[:, 1], ".", color="navy", ms=2.5, zorder=2)
+        for c in checklines:
+            q = np.array(c["seg"].coords)
+            ax.plot(q[:, 0], q[:, 1], "-", color="0.45", lw=0.5, zorder=3)
+        for st in stations:
+            q = np.array(st["seg"].coords)
+            ax.plot(q[:, 0], q[:, 1], "-", color="red", lw=1.6, zorder=4)
+            ax.annotate(f"{st['index']} {st['name']}", q[0], fontsize=8, color="red",
+                        ha="right", zorder=6, clip_on=True)
+        ax.plot(cl[:, 0], cl[:, 1], "--", color="k", lw=0.8, zorder=4)
+        ax.plot(nb[:, 0], nb[:, 1], "-", color="tab:blue", lw=1.2, zorder=4)
+        ax.plot(sb[:, 0], sb[:, 1], "-", color="tab:orange", lw=1.2, zorder=4)
+        for lane, col in ((nb, "tab:blue"), (sb[::-1], "tab:orange")):
+            for k in range(10, len(lane) - 1, 40):
+                ax.annotate("", xy=lane[k + 1], xytext=lane[k],
+                            arrowprops=dict(arrowstyle="->", color=col, lw=1.2), zorder=5)
+        for p, name, t, _ in mpoints:
+            ax.plot(*p, "D", color="purple", ms=5, zorder=6)
+            ax.annotate(f"{name} {abs(t):.0f}°", p, xytext=(5, 3), textcoords="offset points",
+                        fontsize=7, color="purple", zorder=6, clip_on=True)
+        for a, b in ((fixed[0], fixed[1]), (fixed[2], fixed[3])):
+            ax.plot([a[0], b[0]], [a[1], b[1]], "-", color="green", lw=2.5, zorder=5)
+        g1, g2 = fixed[5], fixed[4]
+        ax.plot([g1[0], g2[0]], [g1[1], g2[1]], "-", color="brown", lw=2.5, zorder=5)
+        for name, lat, lon, kind in PLACES:
+            u = utm(lat, lon)
+            ax.plot(*u, "k.", ms=3, zorder=6)
+            if lim is not None or kind == "lighthouse":
+                ax.annotate(name, u, fontsize=6, color="0.2", zorder=6, clip_on=True)
+        if lim is None:
+            b = water.bounds
+            ax.set_xlim(b[0] - 500, b[2] + 500)
+            ax.set_ylim(b[1] - 500, b[3] + 500)
+        else:
+            ax.set_xlim(lim[0], lim[2])
+            ax.set_ylim(lim[1], lim[3])
+        ax.set_aspect("equal")
+        ax.set_title(title, fontsize=10)
+        ax.tick_params(labelsize=6)
+    fig.savefig(path, dpi=80)
+    plt.close(fig)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
