@@ -151,6 +151,14 @@ static PetscErrorCode Run(void)
     PetscCall(BogazPolygonCreate(1, &n, &poly));
     for (int i = 0; i < 8; i++) poly->xy[i] = bow[i];
     EXPECT_ERROR(PETSC_ERR_ARG_WRONG, BogazPolygonValidate(poly));
+    /* handed to the mesher without validation, CGAL itself throws on the crossing constraints:
+       the exception must come back as an error, not escape into C */
+    {
+      BogazMesh m2 = NULL;
+      p.size       = 0.1;
+      EXPECT_ERROR(PETSC_ERR_LIB, BogazMeshCreateFromPolygon(PETSC_COMM_WORLD, poly, &p, &m2));
+      EXPECT(m2 == NULL, "a mesh was returned for crossing constraints");
+    }
     /* NaN coordinate */
     poly->xy[3] = NAN;
     EXPECT_ERROR(PETSC_ERR_FP, BogazPolygonValidate(poly));
