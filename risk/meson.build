@@ -1,2 +1,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# risk module: grows in its own issue.
+# risk module: traffic description, checkline distributions, casualty model.
+risk_inc = include_directories('.')
+bogaz_risk_lib = static_library('bogaz_risk',
+  'traffic.c', 'density.c',
+  dependencies : bogaz_mesh_dep,
+)
+bogaz_risk_dep = declare_dependency(link_with : bogaz_risk_lib, include_directories : risk_inc,
+  dependencies : bogaz_mesh_dep)
