@@ -104,6 +104,113 @@ PetscReal RiskDensityMassIn(RiskDensity dens, PetscReal a, PetscReal b);
    densities over |x - X| < d. O(n). Both densities must share the grid. */
 PetscReal RiskDensityOverlap(RiskDensity N, RiskDensity S, PetscReal d);
 
+/* ------------------------------------------------------------------------------------- */
+/* The strait as the risk study sees it: regions with their lines                        */
+/* ------------------------------------------------------------------------------------- */
+/* A line across the strait (a checkline or a station): positions are measured from its first
+   end (m); the water lies between wet_lo and wet_hi; depth (m) is sampled at ndepth equally
+   spaced points over [wet_lo, wet_hi] (ndepth = 0: no depth limit). */
+typedef struct {
+  PetscReal length, wet_lo, wet_hi;
+  PetscInt  ndepth;
+  PetscReal *depth;
+  PetscReal chainage; /* m along the centreline */
+  PetscReal lane[2];  /* positions of the northbound and southbound lane mid-lines on the line */
+} RiskLine;
+
+/* Region r lies between station r (south) and station r+1 (north); its checklines are listed
+   south to north. */
+typedef struct {
+  char      name[128];
+  PetscInt  ncheck;
+  RiskLine *check;
+  PetscReal length;  /* along the centreline, m */
+} RiskRegion;
+
+/* The grounding zone of a line for a hull of beam B (m) and draught T (m): positions where the
+   hull reaches the shore (within B/2 of a wet end) or water shallower than T. Returns the
+   fraction of a density's mass on that line inside the zone, or its mass. Pure. */
+PetscReal RiskLineGroundingMass(const RiskLine *line, RiskDensity dens, PetscReal beam, PetscReal draught);
+
+/* ------------------------------------------------------------------------------------- */
+/* Navigation runs                                                                       */
+/* ------------------------------------------------------------------------------------- */
+/* What a run from a region's entrance station to its exit station reports: the crossing on each
+   checkline of the region in travel order and then on the exit station (x along the line, NAN if
+   not reached), whether and after which line the ship rammed or grounded, and the heading (rad)
+   and speed over ground (m/s) at the exit station. */
+typedef struct {
+  PetscInt  nline;
+  PetscReal x[64];
+  PetscBool contact;
+  PetscInt  contact_line; /* index into x of the first line not reached (x[contact_line] = NAN) */
+  PetscReal exit_heading, exit_sog, mean_sog;
+} RiskRun;
+
+/* Positions along a line run from its west (European) end to its east (Asian) end, so that the
+   entrance offset, starboard positive, adds to the position northbound and subtracts from it
+   southbound.
+   Run one ship of length loa (m) through region r in direction dir (RISK_NORTH/RISK_SOUTH),
+   entering at position x_in (m along the entrance station) with heading (rad, NAN: follow the
+   route) and speed over ground (m/s, NAN: the calm-water speed), with pilot errors eps and tau
+   (s). Must be deterministic. */
+typedef PetscErrorCode (*RiskRunFn)(void *ctx, PetscInt dir, PetscInt region, PetscReal loa, PetscReal x_in,
+                                    PetscReal heading, PetscReal sog, PetscReal eps, PetscReal tau, RiskRun *run);
+/* Beam and draught (m) of a ship of the given LOA, from the ship model's regressions. */
+typedef PetscErrorCode (*RiskHullFn)(void *ctx, PetscReal loa, PetscReal *beam, PetscReal *draught);
+
+/* ------------------------------------------------------------------------------------- */
+/* The study                                                                              */
+/* ------------------------------------------------------------------------------------- */
+typedef struct _p_RiskStudy *RiskStudy;
+typedef enum { RISK_METHOD_DISCRETE = 0, RISK_METHOD_MONTECARLO = 1, RISK_METHOD_LHS = 2 } RiskMethod;
+PetscErrorCode RiskMethodFromName(const char name[], RiskMethod *m);
+const char    *RiskMethodName(RiskMethod m);
+
+/* Results of one region (per year unless said otherwise). */
+typedef struct {
+  PetscReal xi;                   /* collision measure: Q_N Q_S x mean over checklines of P(hulls overlap) */
+  PetscReal lambda[2];            /* ramming/grounding measure per direction: Q_dir x P(ground in region) */
+  PetscReal p_ground[2];          /* probability per transit of grounding in the region */
+  PetscReal p_overlap;            /* mean over checklines of P(hulls overlap | an encounter) */
+  PetscReal head_on_candidates, overtaking_candidates[2];
+  PetscReal accidents[4];         /* expected per year: head-on, overtaking, bend (cat. II), grounding (cat. I) */
+  PetscReal xi_ci[2], lambda_ci[2][2], accidents_ci[4][2]; /* 95 % intervals (Monte Carlo; NAN otherwise) */
+} RiskRegionResult;
+
+PetscErrorCode RiskStudyCreate(MPI_Comm comm, RiskStudy *study);
+PetscErrorCode RiskStudyDestroy(RiskStudy *study);
+PetscErrorCode RiskStudySetTraffic(RiskStudy study, const RiskTraffic *traffic);
+/* Regions (copied) with the entrance and exit stations: station r is the south end of region r. */
+PetscErrorCode RiskStudySetRegions(RiskStudy study, PetscInt nregion, const RiskRegion regions[], const RiskLine stations[]);
+/* Category II (failure to turn) grounding at bends: for each bend, the region it lies in, the
+   distance (m) along the incoming course to the shore for each direction. */
+PetscErrorCode RiskStudySetBends(RiskStudy study, PetscInt nbend, const PetscInt region[], const PetscReal dist_north[],
+                                 const PetscReal dist_south[]);
+PetscErrorCode RiskStudySetRunner(RiskStudy study, RiskRunFn run, RiskHullFn hull, void *ctx);
+PetscErrorCode RiskStudySetMethod(RiskStudy study, RiskMethod method);
+PetscErrorCode RiskStudySetShape(RiskStudy study, RiskShape shape);
+/* Bins of the discretised method: LOA, entrance position, epsilon, tau. */
+PetscErrorCode RiskStudySetBins(RiskStudy study, PetscInt nloa, PetscInt nx, PetscInt neps, PetscInt ntau);
+PetscErrorCode RiskStudySetSamples(RiskStudy study, PetscInt nsamples, PetscInt64 seed);
+/* Cell size (m) of the checkline densities (default 1 m). */
+PetscErrorCode RiskStudySetResolution(RiskStudy study, PetscReal h);
+/* Options (prefix -risk_): -risk_method, -risk_shape, -risk_bins nloa,nx,neps,ntau, -risk_samples,
+   -risk_seed, -risk_cell. */
+PetscErrorCode RiskStudySetFromOptions(RiskStudy study);
+/* Run every region for both directions. Collective: runs are split over the ranks; the results
+   do not depend on the number of ranks. */
+PetscErrorCode RiskStudyRun(RiskStudy study);
+PetscErrorCode RiskStudyGetRegionResults(RiskStudy study, PetscInt *nregion, const RiskRegionResult **res);
+/* Per LOA class (the study's LOA bins) and direction: probability of grounding per transit in
+   each region, res[(dir * nloa + l) * nregion + r]; and the LOA bin edges. */
+PetscErrorCode RiskStudyGetClassResults(RiskStudy study, PetscInt *nloa, const PetscReal **loa_edges,
+                                        const PetscReal **p_ground, const PetscReal **p_overlap);
+/* Mass balance of the propagation: for each direction, initial mass, grounded, exited. */
+PetscErrorCode RiskStudyGetBalance(RiskStudy study, PetscReal balance[2][3]);
+/* Navigation runs made. */
+PetscErrorCode RiskStudyGetRunCount(RiskStudy study, PetscInt64 *runs);
+
 #if defined(__cplusplus)
 }
 #endif

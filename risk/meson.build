@@ -2,7 +2,7 @@
 # risk module: traffic description, checkline distributions, casualty model.
 risk_inc = include_directories('.')
 bogaz_risk_lib = static_library('bogaz_risk',
-  'traffic.c', 'density.c',
+  'traffic.c', 'density.c', 'study.c',
   dependencies : bogaz_mesh_dep,
 )
 bogaz_risk_dep = declare_dependency(link_with : bogaz_risk_lib, include_directories : risk_inc,

@@ -1,0 +1,1021 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The risk study: discretised propagation (the reference method), Monte Carlo and Latin hypercube
+   sampling through the same runs, and the casualty model (xi, Lambda, IWRAP-style accidents). */
+#include "bogaz_risk.h"
+
+#include <math.h>
+#include <string.h>
+
+#define SECONDS_PER_YEAR 31557600.0
+#define MAXLINE          64
+#define NBATCH           20
+#define NPIECE           8 /* pieces of a position bin carried through a run's local map */
+
+struct _p_RiskStudy {
+  MPI_Comm     comm;
+  RiskTraffic  traffic;
+  PetscBool    have_traffic;
+  PetscInt     nregion;
+  RiskRegion  *region;
+  RiskLine    *station; /* nregion + 1 */
+  PetscInt     nbend, *bend_region;
+  PetscReal   *bend_dist[2];
+  RiskRunFn    run;
+  RiskHullFn   hull;
+  void        *ctx;
+  RiskMethod   method;
+  RiskShape    shape;
+  PetscInt     nloa, nx, neps, ntau, nsamples;
+  PetscInt64   seed;
+  PetscReal    cell;
+  PetscInt64   runs;
+  /* results */
+  PetscReal   *loa_edges, *loa_mass, *loa_node, *beam, *draught;
+  RiskRegionResult *res;
+  PetscReal   *p_ground_class, *p_overlap_class; /* [(dir*nloa + l)*nregion + r], [(l*nloa + l')*nregion + r] */
+  PetscReal    balance[2][3];
+};
+
+static const char *method_names[] = {"discrete", "montecarlo", "lhs"};
+
+PetscErrorCode RiskMethodFromName(const char name[], RiskMethod *m)
+{
+  PetscFunctionBegin;
+  for (int k = 0; k < 3; k++)
+    if (!strcmp(name, method_names[k])) {
+      *m = (RiskMethod)k;
+      PetscFunctionReturn(0);
+    }
+  SETERRQ(PETSC_COMM_SELF, PETSC_ERR_ARG_UNKNOWN_TYPE, "unknown method '%s' (discrete, montecarlo or lhs)", name);
+}
+
+const char *RiskMethodName(RiskMethod m) { return (m >= 0 && m <= 2) ? method_names[m] : "unknown"; }
+
+/* ------------------------------------------------------------ grounding zone */
+
+/* Intervals of a line where a hull of beam B and draught T touches the shore or the bottom:
+   beyond the wet ends widened by B/2, and where the sampled depth is below T. */
+static PetscInt ZoneIntervals(const RiskLine *L, PetscReal B, PetscReal T, PetscReal (*iv)[2], PetscInt cap)
+{
+  PetscInt n = 0;
+  iv[n][0]   = -PETSC_MAX_REAL;
+  iv[n++][1] = L->wet_lo + 0.5 * B;
+  if (L->ndepth >= 2) {
+    PetscReal dx = (L->wet_hi - L->wet_lo) / (L->ndepth - 1);
+    for (PetscInt i = 0; i + 1 < L->ndepth && n < cap - 1; i++) {
+      PetscReal a = L->wet_lo + i * dx, b = a + dx;
+      if (L->depth[i] >= T && L->depth[i + 1] >= T) continue;
+      /* the part of [a, b] where the linear depth is below T, widened by half a beam */
+      {
+        PetscReal da = L->depth[i], db = L->depth[i + 1], lo = a, hi = b;
+        if (da >= T) lo = a + (da - T) / (da - db) * dx;
+        if (db >= T) hi = a + (da - T) / (da - db) * dx;
+        lo -= 0.5 * B;
+        hi += 0.5 * B;
+        if (n > 0 && lo <= iv[n - 1][1]) iv[n - 1][1] = PetscMax(iv[n - 1][1], hi);
+        else {
+          iv[n][0]   = lo;
+          iv[n++][1] = hi;
+        }
+      }
+    }
+  }
+  {
+    PetscReal lo = L->wet_hi - 0.5 * B;
+    if (lo <= iv[n - 1][1]) iv[n - 1][1] = PETSC_MAX_REAL;
+    else {
+      iv[n][0]   = lo;
+      iv[n++][1] = PETSC_MAX_REAL;
+    }
+  }
+  return n;
+}
+
+PetscReal RiskLineGroundingMass(const RiskLine *L, RiskDensity dens, PetscReal B, PetscReal T)
+{
+  PetscReal iv[64][2], m = 0, below, above;
+  PetscInt  n = ZoneIntervals(L, B, T, iv, 64);
+  RiskDensityGetMasses(dens, NULL, &below, &above);
+  for (PetscInt k = 0; k < n; k++) m += RiskDensityMassIn(dens, iv[k][0], iv[k][1]);
+  return m + below + above; /* off the grid is off the water */
+}
+
+/* Fraction of a kernel's mass inside the zone, split into the parts on its left and on its
+   right (an interval belongs to the side of the kernel's centre its midpoint lies on). */
+static PetscReal KernelZoneFraction(RiskShape shape, PetscReal x, PetscReal w, const PetscReal (*iv)[2], PetscInt n, PetscReal side[2])
+{
+  PetscReal f = 0;
+  side[0] = side[1] = 0;
+  for (PetscInt k = 0; k < n; k++) {
+    int right = (iv[k][0] == -PETSC_MAX_REAL) ? 0 : (iv[k][1] == PETSC_MAX_REAL ? 1 : 0.5 * (iv[k][0] + iv[k][1]) > x);
+    if (w <= 0) {
+      if (x >= iv[k][0] && x <= iv[k][1]) {
+        side[right] = 1;
+        return 1;
+      }
+      continue;
+    }
+    {
+      PetscReal a = (iv[k][0] - x) / w, b = (iv[k][1] - x) / w, Fa, Fb;
+      /* the kernels' CDFs, as in density.c */
+      if (shape == RISK_SHAPE_CONSTANT) {
+        Fa = a <= -1 ? 0 : (a >= 1 ? 1 : 0.5 * (a + 1));
+        Fb = b <= -1 ? 0 : (b >= 1 ? 1 : 0.5 * (b + 1));
+      } else if (shape == RISK_SHAPE_LINEAR) {
+        Fa = a <= -2 ? 0 : (a >= 2 ? 1 : (a < 0 ? 0.125 * (a + 2) * (a + 2) : 1 - 0.125 * (2 - a) * (2 - a)));
+        Fb = b <= -2 ? 0 : (b >= 2 ? 1 : (b < 0 ? 0.125 * (b + 2) * (b + 2) : 1 - 0.125 * (2 - b) * (2 - b)));
+      } else {
+        Fa = 0.5 * erfc(-a * 0.70710678118654752);
+        Fb = 0.5 * erfc(-b * 0.70710678118654752);
+      }
+      f += Fb - Fa;
+      side[right] += Fb - Fa;
+    }
+  }
+  return PetscMin(1.0, PetscMax(0.0, f));
+}
+
+/* ------------------------------------------------------------ lifecycle */
+
+PetscErrorCode RiskStudyCreate(MPI_Comm comm, RiskStudy *study)
+{
+  RiskStudy S;
+
+  PetscFunctionBegin;
+  PetscCall(PetscNew(&S));
+  S->comm     = comm;
+  S->method   = RISK_METHOD_DISCRETE;
+  S->shape    = RISK_SHAPE_LINEAR;
+  S->nloa     = 6;
+  S->nx       = 5;
+  S->neps     = 5;
+  S->ntau     = 3;
+  S->nsamples = 2000;
+  S->seed     = 20031994;
+  S->cell     = 1.0;
+  *study      = S;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode FreeResults(RiskStudy S)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFree(S->res));
+  PetscCall(PetscFree2(S->p_ground_class, S->p_overlap_class));
+  PetscCall(PetscFree3(S->loa_edges, S->loa_mass, S->loa_node));
+  PetscCall(PetscFree2(S->beam, S->draught));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode CopyLine(const RiskLine *in, RiskLine *out)
+{
+  PetscFunctionBegin;
+  *out = *in;
+  out->depth = NULL;
+  if (in->ndepth > 0) {
+    PetscCall(PetscMalloc1(in->ndepth, &out->depth));
+    PetscCall(PetscArraycpy(out->depth, in->depth, in->ndepth));
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode FreeRegions(RiskStudy S)
+{
+  PetscFunctionBegin;
+  for (PetscInt r = 0; r < S->nregion; r++) {
+    for (PetscInt k = 0; k < S->region[r].ncheck; k++) PetscCall(PetscFree(S->region[r].check[k].depth));
+    PetscCall(PetscFree(S->region[r].check));
+  }
+  for (PetscInt r = 0; S->station && r <= S->nregion; r++) PetscCall(PetscFree(S->station[r].depth));
+  PetscCall(PetscFree(S->region));
+  PetscCall(PetscFree(S->station));
+  S->nregion = 0;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStudyDestroy(RiskStudy *study)
+{
+  PetscFunctionBegin;
+  if (!study || !*study) PetscFunctionReturn(0);
+  PetscCall(FreeRegions(*study));
+  PetscCall(FreeResults(*study));
+  PetscCall(PetscFree((*study)->bend_region));
+  PetscCall(PetscFree2((*study)->bend_dist[0], (*study)->bend_dist[1]));
+  PetscCall(PetscFree(*study));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStudySetTraffic(RiskStudy S, const RiskTraffic *T)
+{
+  PetscFunctionBegin;
+  S->traffic      = *T; /* shallow: the caller keeps the traffic alive */
+  S->have_traffic = PETSC_TRUE;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStudySetRegions(RiskStudy S, PetscInt nregion, const RiskRegion regions[], const RiskLine stations[])
+{
+  PetscFunctionBegin;
+  PetscCheck(nregion >= 1, S->comm, PETSC_ERR_ARG_OUTOFRANGE, "at least one region is needed");
+  PetscCall(FreeRegions(S));
+  PetscCall(PetscCalloc1(nregion, &S->region));
+  PetscCall(PetscCalloc1(nregion + 1, &S->station));
+  for (PetscInt r = 0; r < nregion; r++) {
+    S->region[r] = regions[r];
+    PetscCheck(regions[r].ncheck + 1 <= MAXLINE, S->comm, PETSC_ERR_ARG_OUTOFRANGE, "region %" PetscInt_FMT " has %" PetscInt_FMT " checklines; at most %d are supported", r, regions[r].ncheck, MAXLINE - 1);
+    PetscCall(PetscCalloc1(regions[r].ncheck + 1, &S->region[r].check));
+    for (PetscInt k = 0; k < regions[r].ncheck; k++) PetscCall(CopyLine(&regions[r].check[k], &S->region[r].check[k]));
+  }
+  for (PetscInt r = 0; r <= nregion; r++) PetscCall(CopyLine(&stations[r], &S->station[r]));
+  S->nregion = nregion;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStudySetBends(RiskStudy S, PetscInt n, const PetscInt region[], const PetscReal dn[], const PetscReal ds[])
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFree(S->bend_region));
+  PetscCall(PetscFree2(S->bend_dist[0], S->bend_dist[1]));
+  S->nbend = n;
+  PetscCall(PetscMalloc1(n + 1, &S->bend_region));
+  PetscCall(PetscMalloc2(n + 1, &S->bend_dist[0], n + 1, &S->bend_dist[1]));
+  for (PetscInt b = 0; b < n; b++) {
+    S->bend_region[b]  = region[b];
+    S->bend_dist[0][b] = dn[b];
+    S->bend_dist[1][b] = ds[b];
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStudySetRunner(RiskStudy S, RiskRunFn run, RiskHullFn hull, void *ctx)
+{
+  PetscFunctionBegin;
+  S->run  = run;
+  S->hull = hull;
+  S->ctx  = ctx;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStudySetMethod(RiskStudy S, RiskMethod m)
+{
+  PetscFunctionBegin;
+  S->method = m;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStudySetShape(RiskStudy S, RiskShape shape)
+{
+  PetscFunctionBegin;
+  S->shape = shape;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStudySetBins(RiskStudy S, PetscInt nloa, PetscInt nx, PetscInt neps, PetscInt ntau)
+{
+  PetscFunctionBegin;
+  PetscCheck(nloa >= 1 && nx >= 1 && neps >= 1 && ntau >= 1 && nloa <= 50 && nx <= 200 && neps <= 200 && ntau <= 200, S->comm, PETSC_ERR_ARG_OUTOFRANGE, "bins %" PetscInt_FMT ",%" PetscInt_FMT ",%" PetscInt_FMT ",%" PetscInt_FMT " must each be in 1..200 (LOA up to 50)", nloa, nx, neps, ntau);
+  S->nloa = nloa;
+  S->nx   = nx;
+  S->neps = neps;
+  S->ntau = ntau;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStudySetSamples(RiskStudy S, PetscInt n, PetscInt64 seed)
+{
+  PetscFunctionBegin;
+  PetscCheck(n >= NBATCH && n <= 100000000, S->comm, PETSC_ERR_ARG_OUTOFRANGE, "samples %" PetscInt_FMT " must be in %d..1e8", n, NBATCH);
+  S->nsamples = n;
+  S->seed     = seed;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStudySetResolution(RiskStudy S, PetscReal h)
+{
+  PetscFunctionBegin;
+  PetscCheck(h > 0 && h <= 50, S->comm, PETSC_ERR_ARG_OUTOFRANGE, "density cell %g m must be in (0, 50]", (double)h);
+  S->cell = h;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStudySetFromOptions(RiskStudy S)
+{
+  char      name[64];
+  PetscBool set;
+  PetscInt  bins[4] = {S->nloa, S->nx, S->neps, S->ntau}, nb = 4;
+
+  PetscFunctionBegin;
+  PetscOptionsBegin(S->comm, "risk_", "Risk study", "RiskStudy");
+  PetscCall(PetscOptionsString("-risk_method", "discrete, montecarlo or lhs", "RiskStudySetMethod", RiskMethodName(S->method), name, sizeof(name), &set));
+  if (set) PetscCall(RiskMethodFromName(name, &S->method));
+  PetscCall(PetscOptionsString("-risk_shape", "shape function: constant, linear or gaussian", "RiskStudySetShape", RiskShapeName(S->shape), name, sizeof(name), &set));
+  if (set) PetscCall(RiskShapeFromName(name, &S->shape));
+  PetscCall(PetscOptionsIntArray("-risk_bins", "bins of LOA, entrance position, epsilon, tau", "RiskStudySetBins", bins, &nb, &set));
+  if (set) {
+    PetscCheck(nb == 4, S->comm, PETSC_ERR_ARG_WRONG, "-risk_bins needs four numbers: LOA, position, epsilon, tau");
+    PetscCall(RiskStudySetBins(S, bins[0], bins[1], bins[2], bins[3]));
+  }
+  PetscCall(PetscOptionsInt("-risk_samples", "Monte Carlo / LHS transits per direction", "RiskStudySetSamples", S->nsamples, &S->nsamples, NULL));
+  {
+    PetscInt seed = (PetscInt)S->seed;
+    PetscCall(PetscOptionsInt("-risk_seed", "seed of the sampling methods", "RiskStudySetSamples", seed, &seed, NULL));
+    S->seed = seed;
+  }
+  PetscCall(PetscOptionsReal("-risk_cell", "cell size of the checkline densities, m", "RiskStudySetResolution", S->cell, &S->cell, NULL));
+  PetscOptionsEnd();
+  PetscCall(RiskStudySetSamples(S, S->nsamples, S->seed));
+  PetscCall(RiskStudySetResolution(S, S->cell));
+  PetscFunctionReturn(0);
+}
+
+/* ------------------------------------------------------------ helpers */
+
+/* Lines of region r in travel order: its checklines then the exit station. */
+static PetscInt RegionLines(RiskStudy S, PetscInt dir, PetscInt r, const RiskLine *lines[])
+{
+  const RiskRegion *R = &S->region[r];
+  PetscInt          n = 0;
+  for (PetscInt k = 0; k < R->ncheck; k++) lines[n++] = &R->check[dir == RISK_NORTH ? k : R->ncheck - 1 - k];
+  lines[n++] = &S->station[dir == RISK_NORTH ? r + 1 : r];
+  return n;
+}
+
+static PetscInt RegionAt(PetscInt dir, PetscInt step, PetscInt nregion) { return dir == RISK_NORTH ? step : nregion - 1 - step; }
+
+/* Counter-based uniform random numbers: the value of (seed, stream, index) does not depend on
+   the order in which they are drawn, so results do not depend on how runs are split over ranks. */
+static PetscReal Uniform(PetscInt64 seed, PetscInt64 stream, PetscInt64 index)
+{
+  unsigned long long z = (unsigned long long)seed * 0x9E3779B97F4A7C15ULL ^ (unsigned long long)stream * 0xBF58476D1CE4E5B9ULL ^ (unsigned long long)index * 0x94D049BB133111EBULL;
+  for (int k = 0; k < 2; k++) {
+    z += 0x9E3779B97F4A7C15ULL;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    z ^= z >> 31;
+  }
+  return ((z >> 11) + 0.5) / 9007199254740992.0; /* in (0, 1) */
+}
+
+static PetscErrorCode SetUpClasses(RiskStudy S)
+{
+  PetscInt n;
+
+  PetscFunctionBegin;
+  PetscCall(FreeResults(S));
+  PetscCall(RiskDistBins(&S->traffic.loa, S->nloa, &n, &S->loa_edges, &S->loa_mass, &S->loa_node));
+  S->nloa = n;
+  PetscCall(PetscMalloc2(n, &S->beam, n, &S->draught));
+  for (PetscInt l = 0; l < n; l++) PetscCall(S->hull(S->ctx, S->loa_node[l], &S->beam[l], &S->draught[l]));
+  PetscCall(PetscCalloc1(S->nregion, &S->res));
+  PetscCall(PetscCalloc2(2 * n * S->nregion, &S->p_ground_class, n * n * S->nregion, &S->p_overlap_class));
+  PetscFunctionReturn(0);
+}
+
+static PetscInt ClassOf(RiskStudy S, PetscReal loa)
+{
+  for (PetscInt l = 0; l < S->nloa; l++)
+    if (loa <= S->loa_edges[l + 1]) return l;
+  return S->nloa - 1;
+}
+
+/* Record of one run: x on each line, contact flag, contact line, exit heading, exit sog, mean sog. */
+#define RECLEN(nl) ((nl) + 5)
+
+static void PackRun(const RiskRun *run, PetscInt nl, PetscReal *rec)
+{
+  for (PetscInt k = 0; k < nl; k++) rec[k] = k < run->nline ? run->x[k] : NAN;
+  rec[nl]     = run->contact ? 1 : 0;
+  rec[nl + 1] = run->contact ? (PetscReal)run->contact_line : -1;
+  rec[nl + 2] = run->exit_heading;
+  rec[nl + 3] = run->exit_sog;
+  rec[nl + 4] = run->mean_sog;
+}
+
+/* Every entry of buf was written by exactly one rank (the others hold 0), so the sum is exact
+   and the same on every rank (NaN survives the sum too): results do not depend on the number
+   of ranks. */
+static PetscErrorCode ShareRecords(RiskStudy S, PetscReal *buf, PetscInt n)
+{
+  PetscMPIInt size;
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Comm_size(S->comm, &size));
+  if (size > 1) PetscCall(MPIU_Allreduce(MPI_IN_PLACE, buf, (PetscMPIInt)n, MPIU_REAL, MPIU_SUM, S->comm));
+  PetscFunctionReturn(0);
+}
+
+/* ------------------------------------------------------------ the casualty model */
+
+/* Given the densities of both directions on every line of region r (per LOA class), fill the
+   region's collision figures. dens[dir][l][k] is the density on the region's k-th checkline
+   (south-to-north numbering). sog[dir][l]: mean speed over ground. */
+static PetscErrorCode CasualtyRegion(RiskStudy S, PetscInt r, RiskDensity **dens[2], PetscReal *sog[2], RiskRegionResult *res)
+{
+  const RiskRegion *R   = &S->region[r];
+  PetscInt          nc  = R->ncheck, nl = S->nloa;
+  PetscReal         Q[2] = {S->traffic.transits_per_year * S->traffic.share[0], S->traffic.transits_per_year * S->traffic.share[1]};
+  PetscReal         ho = 0, ot[2] = {0, 0}, pov = 0;
+
+  PetscFunctionBegin;
+  if (nc == 0) PetscFunctionReturn(0);
+  for (PetscInt l = 0; l < nl; l++)
+    for (PetscInt m = 0; m < nl; m++) {
+      PetscReal pg = 0, d = 0.5 * (S->beam[l] + S->beam[m]), pn = S->loa_mass[l], ps = S->loa_mass[m];
+      for (PetscInt k = 0; k < nc; k++) pg += RiskDensityOverlap(dens[RISK_NORTH][l][k], dens[RISK_SOUTH][m][k], d);
+      pg /= nc;
+      S->p_overlap_class[(l * nl + m) * S->nregion + r] = pg;
+      pov += pg;
+      /* Pedersen head-on candidates: L_w (Q_i/V_i)(Q_j/V_j)(V_i+V_j) P_G with P_G conditional on
+         the classes (the densities carry the class probabilities) */
+      if (pn > 0 && ps > 0 && sog[0][l] > 0 && sog[1][m] > 0) {
+        PetscReal qi = Q[0] * pn / SECONDS_PER_YEAR, qj = Q[1] * ps / SECONDS_PER_YEAR;
+        ho += R->length * (qi / sog[0][l]) * (qj / sog[1][m]) * (sog[0][l] + sog[1][m]) * (pg / (pn * ps)) * SECONDS_PER_YEAR;
+      }
+      /* overtaking within each direction: the faster class catches the slower */
+      if (m > l)
+        for (int dir = 0; dir < 2; dir++) {
+          PetscReal dv = PetscAbsReal(sog[dir][l] - sog[dir][m]), po = 0;
+          if (!(sog[dir][l] > 0 && sog[dir][m] > 0) || pn == 0 || ps == 0) continue;
+          for (PetscInt k = 0; k < nc; k++) po += RiskDensityOverlap(dens[dir][l][k], dens[dir][m][k], d);
+          po /= nc;
+          ot[dir] += R->length * (Q[dir] * pn / SECONDS_PER_YEAR / sog[dir][l]) * (Q[dir] * ps / SECONDS_PER_YEAR / sog[dir][m]) * dv * (po / (pn * ps)) * SECONDS_PER_YEAR;
+        }
+    }
+  res->p_overlap                = pov;
+  res->xi                       = Q[0] * Q[1] * pov;
+  res->head_on_candidates       = ho;
+  res->overtaking_candidates[0] = ot[0];
+  res->overtaking_candidates[1] = ot[1];
+  PetscFunctionReturn(0);
+}
+
+/* Category I and II grounding and the accident totals of a region. */
+static void Accidents(RiskStudy S, PetscInt r, PetscReal *sogmean, RiskRegionResult *res)
+{
+  const RiskTraffic *T = &S->traffic;
+  PetscReal          Q[2] = {T->transits_per_year * T->share[0], T->transits_per_year * T->share[1]}, bend = 0;
+  for (int dir = 0; dir < 2; dir++) {
+    res->lambda[dir] = Q[dir] * res->p_ground[dir];
+    for (PetscInt b = 0; b < S->nbend; b++) {
+      PetscReal a = sogmean[dir] * T->check_interval_s; /* distance between position checks */
+      if (S->bend_region[b] != r || !(a > 0)) continue;
+      bend += T->causation[RISK_CAUSE_BEND] * Q[dir] * exp(-S->bend_dist[dir][b] / a);
+    }
+  }
+  res->accidents[RISK_CAUSE_HEAD_ON]    = T->causation[RISK_CAUSE_HEAD_ON] * res->head_on_candidates;
+  res->accidents[RISK_CAUSE_OVERTAKING] = T->causation[RISK_CAUSE_OVERTAKING] * (res->overtaking_candidates[0] + res->overtaking_candidates[1]);
+  res->accidents[RISK_CAUSE_BEND]       = bend;
+  res->accidents[RISK_CAUSE_GROUNDING]  = T->causation[RISK_CAUSE_GROUNDING] * (res->lambda[0] + res->lambda[1]);
+}
+
+/* Collision, grounding and accident figures of region r from the densities dd[dir][l][k] and the
+   mean speeds over ground sog[dir][l * nregion + r]; res->p_ground must be set. */
+static PetscErrorCode RegionFigures(RiskStudy S, PetscInt r, RiskDensity **dd[2], PetscReal *sog[2], RiskRegionResult *res)
+{
+  PetscInt  nl = S->nloa, nreg = S->nregion;
+  PetscReal *sg[2], sgn[2], sgm[2] = {0, 0}, wm[2] = {0, 0};
+
+  PetscFunctionBegin;
+  PetscCall(PetscMalloc2(nl, &sg[0], nl, &sg[1]));
+  for (int dir = 0; dir < 2; dir++)
+    for (PetscInt l = 0; l < nl; l++) {
+      sg[dir][l] = sog[dir][l * nreg + r];
+      if (sg[dir][l] == sg[dir][l]) {
+        sgm[dir] += S->loa_mass[l] * sg[dir][l];
+        wm[dir] += S->loa_mass[l];
+      }
+    }
+  sgn[0] = wm[0] > 0 ? sgm[0] / wm[0] : NAN;
+  sgn[1] = wm[1] > 0 ? sgm[1] / wm[1] : NAN;
+  PetscCall(CasualtyRegion(S, r, dd, sg, res));
+  Accidents(S, r, sgn, res);
+  PetscCall(PetscFree2(sg[0], sg[1]));
+  PetscFunctionReturn(0);
+}
+
+/* Densities for every region, direction, class and checkline (plus nothing for stations). */
+static PetscErrorCode DensitiesCreate(RiskStudy S, PetscReal cell, RiskDensity ****dens)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscMalloc1(2 * S->nregion, dens));
+  for (PetscInt q = 0; q < 2 * S->nregion; q++) {
+    const RiskRegion *R = &S->region[q % S->nregion];
+    PetscCall(PetscMalloc1(S->nloa, &(*dens)[q]));
+    for (PetscInt l = 0; l < S->nloa; l++) {
+      PetscCall(PetscMalloc1(R->ncheck + 1, &(*dens)[q][l]));
+      for (PetscInt k = 0; k < R->ncheck; k++) PetscCall(RiskDensityCreate(0, R->check[k].length, cell, &(*dens)[q][l][k]));
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode DensitiesDestroy(RiskStudy S, RiskDensity ****dens)
+{
+  PetscFunctionBegin;
+  for (PetscInt q = 0; q < 2 * S->nregion; q++) {
+    for (PetscInt l = 0; l < S->nloa; l++) {
+      for (PetscInt k = 0; k < S->region[q % S->nregion].ncheck; k++) PetscCall(RiskDensityDestroy(&(*dens)[q][l][k]));
+      PetscCall(PetscFree((*dens)[q][l]));
+    }
+    PetscCall(PetscFree((*dens)[q]));
+  }
+  PetscCall(PetscFree(*dens));
+  PetscFunctionReturn(0);
+}
+
+/* ------------------------------------------------------------ discretised propagation */
+
+static PetscErrorCode RunDiscrete(RiskStudy S)
+{
+  const RiskTraffic *T = &S->traffic;
+  PetscInt           nl = S->nloa, ne, nt, nreg = S->nregion;
+  PetscReal         *ee, *em, *ex, *te, *tm, *tx;
+  RiskDensity     ***dens;
+  PetscMPIInt        rank, size;
+  PetscReal         *sog[2];
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Comm_rank(S->comm, &rank));
+  PetscCallMPI(MPI_Comm_size(S->comm, &size));
+  PetscCall(RiskDistBins(&T->epsilon, S->neps, &ne, &ee, &em, &ex));
+  PetscCall(RiskDistBins(&T->tau, S->ntau, &nt, &te, &tm, &tx));
+  PetscCall(DensitiesCreate(S, S->cell, &dens));
+  PetscCall(PetscCalloc2(nl * nreg, &sog[0], nl * nreg, &sog[1]));
+  for (int dir = 0; dir < 2; dir++) {
+    for (PetscInt l = 0; l < nl; l++) {
+      RiskDensity entry, exitd;
+      PetscReal   fit[4] = {NAN, 0, NAN, 0}; /* heading = fit0 + fit1 x, sog = fit2 + fit3 x at the entrance */
+      const RiskLine *st0 = &S->station[dir == RISK_NORTH ? 0 : nreg];
+      PetscCall(RiskDensityCreate(0, st0->length, S->cell, &entry));
+      /* the traffic's entrance offsets from the lane mid-line, starboard positive */
+      {
+        const RiskDist *d = &T->entrance[dir];
+        PetscReal       sgn = dir == RISK_NORTH ? 1 : -1, step = S->cell / 4;
+        for (PetscReal o = d->lo; o < d->hi; o += step) {
+          PetscReal m = S->loa_mass[l] * (RiskDistCDF(d, PetscMin(o + step, d->hi)) - RiskDistCDF(d, o));
+          PetscReal a = st0->lane[dir] + sgn * o, b = st0->lane[dir] + sgn * PetscMin(o + step, d->hi);
+          PetscCall(RiskDensityAddUniform(entry, PetscMin(a, b), PetscMax(a, b), m));
+        }
+        if (d->type == RISK_DIST_FIXED) PetscCall(RiskDensityAddKernel(entry, RISK_SHAPE_CONSTANT, st0->lane[dir] + sgn * d->mean, 0, S->loa_mass[l]));
+      }
+      {
+        PetscReal tot, below, above;
+        PetscCall(RiskDensityMoments(entry, &tot, NULL, NULL));
+        PetscCall(RiskDensityGetMasses(entry, NULL, &below, &above));
+        S->balance[dir][0] += tot + below + above;
+      }
+      for (PetscInt step = 0; step < nreg; step++) {
+        PetscInt         r = RegionAt(dir, step, nreg), nline, nrun, jlo = -1, jhi = -1, nxb = S->nx;
+        PetscReal        qlo = NAN, qhi = NAN;
+        const RiskLine  *lines[MAXLINE];
+        const PetscReal *cm;
+        PetscReal        x0, h, xe[201], xq[201], xn[201], pq[200 * NPIECE], pn[200 * NPIECE], pw[200], *rec, grounded = 0, iv[MAXLINE][16][2], sw = 0, ssog = 0;
+        PetscInt         niv[MAXLINE], ncell;
+        PetscReal        wtot = 0, sx = 0, sxx = 0, sy = 0, sxy = 0, sz = 0, sxz = 0, href = NAN; /* least-squares sums */
+        nline = RegionLines(S, dir, r, lines);
+        for (PetscInt k = 0; k < nline; k++) niv[k] = ZoneIntervals(lines[k], S->beam[l], S->draught[l], iv[k], 16);
+        PetscCall(RiskDensityCreate(0, lines[nline - 1]->length, S->cell, &exitd));
+        /* x bins between the 1e-10 and 1 - 1e-10 quantiles of the entrance density: edges found
+           by interpolating the cumulative mass, so that they move continuously with the masses
+           (a threshold on single cells would make mirror-image inputs bin differently) */
+        PetscCall(RiskDensityGetGrid(entry, &x0, &h, &ncell));
+        PetscCall(RiskDensityGetMasses(entry, &cm, NULL, NULL));
+        {
+          PetscReal tot, c = 0, tail;
+          PetscCall(RiskDensityMoments(entry, &tot, NULL, NULL));
+          tail = 1e-10 * tot;
+          for (PetscInt i = 0; i < ncell && tot > 0; i++) {
+            if (jlo < 0 && c + cm[i] > tail) {
+              jlo = i;
+              qlo = x0 + h * (i + (tail - c) / cm[i]);
+            }
+            if (c + cm[i] >= tot - tail && jhi < 0) {
+              jhi = i;
+              qhi = x0 + h * (i + (tot - tail - c) / cm[i]);
+            }
+            c += cm[i];
+          }
+        }
+        if (jlo < 0 || jhi < 0 || !(qhi > qlo)) { /* nothing left to sail */
+          PetscCall(RiskDensityDestroy(&exitd));
+          break;
+        }
+        for (PetscInt j = 0; j <= nxb; j++) xe[j] = qlo + (qhi - qlo) * (PetscReal)j / nxb;
+        /* bin masses and nodes; the negligible cells outside [jlo, jhi] join the end bins, so no
+           mass is lost, and mass off the entrance line (off the water) grounds at the entrance */
+        for (PetscInt j = 0; j < nxb; j++) xq[j] = xn[j] = 0;
+        for (PetscInt i = 0; i < ncell; i++) {
+          PetscReal c = x0 + (i + 0.5) * h;
+          PetscInt  j = (PetscInt)floor((c - xe[0]) / (xe[nxb] - xe[0]) * nxb);
+          j           = PetscMax(0, PetscMin(nxb - 1, j));
+          xq[j] += cm[i];
+          xn[j] += cm[i] * c;
+        }
+        for (PetscInt j = 0; j < nxb; j++) xn[j] = xq[j] > 0 ? xn[j] / xq[j] : 0.5 * (xe[j] + xe[j + 1]);
+        /* pieces of each bin: masses pq, centres pn, width pw (the end bins also hold the
+           negligible cells beyond them, in their end pieces) */
+        for (PetscInt q = 0; q < nxb * NPIECE; q++) pq[q] = pn[q] = 0;
+        for (PetscInt j = 0; j < nxb; j++) pw[j] = (xe[j + 1] - xe[j]) / NPIECE;
+        for (PetscInt i = 0; i < ncell; i++) {
+          PetscReal c = x0 + (i + 0.5) * h;
+          PetscInt  q = (PetscInt)floor((c - xe[0]) / (xe[nxb] - xe[0]) * nxb * NPIECE);
+          q           = PetscMax(0, PetscMin(nxb * NPIECE - 1, q));
+          pq[q] += cm[i];
+          pn[q] += cm[i] * c;
+        }
+        for (PetscInt q = 0; q < nxb * NPIECE; q++) pn[q] = pq[q] > 0 ? pn[q] / pq[q] : xe[0] + (q + 0.5) * pw[q / NPIECE];
+        {
+          PetscReal below, above;
+          PetscCall(RiskDensityGetMasses(entry, NULL, &below, &above));
+          grounded += below + above;
+        }
+        /* the runs, split over the ranks */
+        nrun = nxb * ne * nt;
+        PetscCall(PetscCalloc1(nrun * RECLEN(nline), &rec));
+        for (PetscInt i = 0; i < nrun; i++) {
+          PetscInt j = i / (ne * nt), a = (i / nt) % ne, b = i % nt;
+          RiskRun  run;
+          if (i % size != rank || xq[j] <= 0) continue;
+          PetscCall(PetscMemzero(&run, sizeof(run)));
+          PetscCall(S->run(S->ctx, dir, r, S->loa_node[l], xn[j], fit[0] + fit[1] * xn[j], fit[2] + fit[3] * xn[j], ex[a], tx[b], &run));
+          PackRun(&run, nline, &rec[i * RECLEN(nline)]);
+        }
+        PetscCall(ShareRecords(S, rec, nrun * RECLEN(nline)));
+        for (PetscInt j = 0; j < nxb; j++) S->runs += xq[j] > 0 ? ne * nt : 0;
+        /* Step 1 and 2 of the recombination. In the position direction the ships of a bin are
+           carried by the run's local map x_out = X + s (x_in - node), s from the neighbouring
+           bins, piece by piece (NPIECE pieces per bin with their own masses and centres: "where
+           the node lies in its bin"); in the error directions each piece is spread by the shape
+           function, with half-widths of half the spacing of the neighbouring error nodes,
+           combined as independent spreads (root sum of squares). */
+        for (PetscInt i = 0; i < nrun; i++) {
+          PetscInt   j = i / (ne * nt), a = (i / nt) % ne, b = i % nt;
+          PetscReal *R = &rec[i * RECLEN(nline)], werr[MAXLINE], slope[MAXLINE];
+          if (xq[j] * em[a] * tm[b] <= 0) continue;
+          for (PetscInt k = 0; k < nline; k++) {
+            const PetscInt stride[3] = {ne * nt, nt, 1}, idx[3] = {j, a, b}, cnt[3] = {nxb, ne, nt};
+            PetscReal      x = R[k], w = 0;
+            slope[k] = 1;
+            werr[k]  = 0;
+            if (!(x == x)) continue;
+            for (int dd = 0; dd < 3; dd++) {
+              PetscReal lo = NAN, hi = NAN, wd = 0;
+              if (cnt[dd] < 2) continue;
+              if (idx[dd] > 0) lo = rec[(i - stride[dd]) * RECLEN(nline) + k];
+              if (idx[dd] < cnt[dd] - 1) hi = rec[(i + stride[dd]) * RECLEN(nline) + k];
+              if (dd == 0) { /* the local stretch of the position map */
+                if (lo == lo && hi == hi) slope[k] = (hi - lo) / (xn[j + 1] - xn[j - 1]);
+                else if (lo == lo) slope[k] = (x - lo) / (xn[j] - xn[j - 1]);
+                else if (hi == hi) slope[k] = (hi - x) / (xn[j + 1] - xn[j]);
+                continue;
+              }
+              if (lo == lo && hi == hi) wd = 0.25 * PetscAbsReal(hi - lo);
+              else if (lo == lo) wd = 0.5 * PetscAbsReal(x - lo);
+              else if (hi == hi) wd = 0.5 * PetscAbsReal(hi - x);
+              w += wd * wd;
+            }
+            werr[k] = PetscSqrtReal(w);
+          }
+          for (PetscInt p = 0; p < NPIECE; p++) {
+            PetscReal w0 = pq[j * NPIECE + p] * em[a] * tm[b], wgt = w0, gmax[2] = {0, 0}, cum = 0, dy = pn[j * NPIECE + p] - xn[j];
+            if (w0 <= 0) continue;
+            for (PetscInt k = 0; k < nline; k++) {
+              PetscReal x = R[k] + slope[k] * dy, w = PetscSqrtReal(PetscSqr(werr[k]) + PetscSqr(0.5 * slope[k] * pw[j])), side[2];
+              if (!(R[k] == R[k])) { /* contact before this line: the rest of the mass grounds here */
+                grounded += wgt;
+                wgt = 0;
+                break;
+              }
+              /* The ships a piece stands for keep their order across the strait from line to line,
+                 so those in the zone at this line include those found in it before: the share
+                 grounded so far is the largest share seen on each side. */
+              KernelZoneFraction(S->shape, x, w, iv[k], niv[k], side);
+              if (k < nline - 1) PetscCall(RiskDensityAddKernel(dens[dir * nreg + r][l][dir == RISK_NORTH ? k : nline - 2 - k], S->shape, x, w, wgt));
+              gmax[0] = PetscMax(gmax[0], side[0]);
+              gmax[1] = PetscMax(gmax[1], side[1]);
+              {
+                PetscReal c = PetscMin(1.0, gmax[0] + gmax[1]);
+                grounded += w0 * (c - cum);
+                cum = c;
+                wgt = w0 * (1 - cum);
+              }
+              if (k == nline - 1) {
+                PetscReal hd = R[nline + 2], sg = R[nline + 3];
+                PetscCall(RiskDensityAddKernel(exitd, S->shape, x, w, wgt));
+                /* the entrance state of the next region: least-squares lines in x */
+                if (wgt > 0 && hd == hd && sg == sg) {
+                  if (!(href == href)) href = hd;
+                  hd = href + remainder(hd - href, 2 * PETSC_PI); /* unwrap around the first heading */
+                  wtot += wgt;
+                  sx += wgt * x;
+                  sxx += wgt * x * x;
+                  sy += wgt * hd;
+                  sxy += wgt * x * hd;
+                  sz += wgt * sg;
+                  sxz += wgt * x * sg;
+                }
+              }
+            }
+          }
+          if (R[nline + 4] == R[nline + 4]) {
+            sw += xq[j] * em[a] * tm[b];
+            ssog += xq[j] * em[a] * tm[b] * R[nline + 4];
+          }
+        }
+        S->p_ground_class[(dir * nl + l) * nreg + r] += grounded;
+        S->res[r].p_ground[dir] += grounded;
+        S->balance[dir][1] += grounded;
+        sog[dir][l * nreg + r] = sw > 0 ? ssog / sw : NAN;
+        if (wtot > 0) {
+          PetscReal var = sxx / wtot - PetscSqr(sx / wtot);
+          fit[1]        = var > 1e-9 ? (sxy / wtot - sx * sy / PetscSqr(wtot)) / var : 0;
+          fit[0]        = sy / wtot - fit[1] * sx / wtot;
+          fit[3]        = var > 1e-9 ? (sxz / wtot - sx * sz / PetscSqr(wtot)) / var : 0;
+          fit[2]        = sz / wtot - fit[3] * sx / wtot;
+        }
+        PetscCall(PetscFree(rec));
+        PetscCall(RiskDensityDestroy(&entry));
+        entry = exitd;
+      }
+      {
+        PetscReal tot, below, above;
+        PetscCall(RiskDensityMoments(entry, &tot, NULL, NULL));
+        PetscCall(RiskDensityGetMasses(entry, NULL, &below, &above));
+        S->balance[dir][2] += tot + below + above;
+      }
+      PetscCall(RiskDensityDestroy(&entry));
+    }
+  }
+  /* the casualty model, region by region (no sampling: no intervals) */
+  for (PetscInt r = 0; r < nreg; r++) {
+    RiskDensity **dd[2] = {dens[r], dens[nreg + r]};
+    PetscCall(RegionFigures(S, r, dd, sog, &S->res[r]));
+    S->res[r].xi_ci[0] = S->res[r].xi_ci[1] = NAN;
+    for (int dir = 0; dir < 2; dir++) S->res[r].lambda_ci[dir][0] = S->res[r].lambda_ci[dir][1] = NAN;
+    for (int c = 0; c < 4; c++) S->res[r].accidents_ci[c][0] = S->res[r].accidents_ci[c][1] = NAN;
+  }
+  PetscCall(PetscFree2(sog[0], sog[1]));
+  PetscCall(DensitiesDestroy(S, &dens));
+  PetscCall(PetscFree3(ee, em, ex));
+  PetscCall(PetscFree3(te, tm, tx));
+  PetscFunctionReturn(0);
+}
+
+/* ------------------------------------------------------------ Monte Carlo and Latin hypercube */
+
+/* u in (0,1) for sample i of a direction in dimension dim: plain counter-based draws, or Latin
+   hypercube strata (a seeded permutation per dimension, the same on every rank). */
+static PetscReal Draw(RiskStudy S, const PetscInt *perm, PetscInt n, int dir, PetscInt dim, PetscInt i)
+{
+  PetscInt64 stream = 1000 * (PetscInt64)dir + dim;
+  PetscReal  u      = Uniform(S->seed, stream, i);
+  if (S->method == RISK_METHOD_LHS) return (perm[dim * n + i] + u) / n;
+  return u;
+}
+
+static PetscErrorCode LHSPermutations(RiskStudy S, int dir, PetscInt ndim, PetscInt n, PetscInt **perm)
+{
+  PetscFunctionBegin;
+  *perm = NULL;
+  if (S->method != RISK_METHOD_LHS) PetscFunctionReturn(0);
+  PetscCall(PetscMalloc1(ndim * n, perm));
+  for (PetscInt d = 0; d < ndim; d++) {
+    PetscInt *p = *perm + d * n;
+    for (PetscInt i = 0; i < n; i++) p[i] = i;
+    for (PetscInt i = n - 1; i > 0; i--) { /* Fisher-Yates with counter-based draws */
+      PetscInt k = (PetscInt)(Uniform(S->seed, 500000 + 1000 * (PetscInt64)dir + d, i) * (i + 1)), t;
+      k      = PetscMin(k, i);
+      t      = p[i];
+      p[i]   = p[k];
+      p[k]   = t;
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode RunSampled(RiskStudy S)
+{
+  const RiskTraffic *T = &S->traffic;
+  PetscInt           nl = S->nloa, nreg = S->nregion, n = S->nsamples, ndim = 2 + 2 * nreg, chunk = 1000;
+  PetscReal          cell = PetscMax(S->cell, 4.0); /* histograms of samples need no finer cells */
+  RiskDensity     ***dens[NBATCH];
+  PetscReal         *pg[NBATCH], *sogsum[2], *sogw[2];
+  PetscMPIInt        rank, size;
+  PetscInt           off[MAXLINE + 1];
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Comm_rank(S->comm, &rank));
+  PetscCallMPI(MPI_Comm_size(S->comm, &size));
+  for (int b = 0; b < NBATCH; b++) {
+    PetscCall(DensitiesCreate(S, cell, &dens[b]));
+    PetscCall(PetscCalloc1(2 * nreg, &pg[b]));
+  }
+  PetscCall(PetscCalloc4(nl * nreg, &sogsum[0], nl * nreg, &sogsum[1], nl * nreg, &sogw[0], nl * nreg, &sogw[1]));
+  for (int dir = 0; dir < 2; dir++) {
+    PetscInt *perm;
+    /* record layout of one sample: per region, in travel order, its run record */
+    off[0] = 0;
+    for (PetscInt step = 0; step < nreg; step++) off[step + 1] = off[step] + RECLEN(S->region[RegionAt(dir, step, nreg)].ncheck + 1);
+    PetscCall(LHSPermutations(S, dir, ndim, n, &perm));
+    S->balance[dir][0] = 1;
+    for (PetscInt c0 = 0; c0 < n; c0 += chunk) {
+      PetscInt   nc   = PetscMin(chunk, n - c0);
+      PetscInt   slen = off[nreg] + 1;
+      PetscReal *rec;
+      PetscCall(PetscCalloc1(nc * slen, &rec));
+      for (PetscInt q = 0; q < nc; q++) {
+        PetscInt        i   = c0 + q;
+        PetscReal       loa = RiskDistQuantile(&T->loa, Draw(S, perm, n, dir, 0, i));
+        PetscReal       o = RiskDistQuantile(&T->entrance[dir], Draw(S, perm, n, dir, 1, i)), x, hd = NAN, sg = NAN;
+        const RiskLine *st0 = &S->station[dir == RISK_NORTH ? 0 : nreg];
+        PetscInt        rs = 0;
+        if (i % size != rank) continue;
+        x                   = st0->lane[dir] + (dir == RISK_NORTH ? 1 : -1) * o;
+        rec[q * slen + off[nreg]] = loa;
+        for (PetscInt step = 0; step < nreg; step++) {
+          PetscInt         r = RegionAt(dir, step, nreg);
+          const RiskLine  *lines[MAXLINE];
+          PetscInt         nline = RegionLines(S, dir, r, lines);
+          PetscReal        eps = RiskDistQuantile(&T->epsilon, Draw(S, perm, n, dir, 2 + 2 * step, i));
+          PetscReal        tau = RiskDistQuantile(&T->tau, Draw(S, perm, n, dir, 3 + 2 * step, i));
+          RiskRun          run;
+          PetscReal       *R = &rec[q * slen + off[rs]];
+          PetscCall(PetscMemzero(&run, sizeof(run)));
+          PetscCall(S->run(S->ctx, dir, r, loa, x, hd, sg, eps, tau, &run));
+          PackRun(&run, nline, R);
+          rs++;
+          if (run.contact || !(R[nline - 1] == R[nline - 1])) break; /* the later regions are never read */
+          x  = R[nline - 1];
+          hd = R[nline + 2];
+          sg = R[nline + 3];
+        }
+      }
+      PetscCall(ShareRecords(S, rec, nc * slen));
+      /* accumulate in sample order, identically on every rank */
+      for (PetscInt q = 0; q < nc; q++) {
+        PetscInt  i = c0 + q, b = i % NBATCH, l;
+        PetscReal loa = rec[q * slen + off[nreg]], w = 1.0 / n;
+        if (loa == 0) continue; /* cannot happen: every sample is run by one rank */
+        l = ClassOf(S, loa);
+        for (PetscInt step = 0; step < nreg; step++) {
+          PetscInt         r = RegionAt(dir, step, nreg);
+          const RiskLine  *lines[MAXLINE];
+          PetscInt         nline = RegionLines(S, dir, r, lines), done = 0;
+          PetscReal       *R = &rec[q * slen + off[step]], iv[16][2];
+          S->runs++;
+          for (PetscInt k = 0; k < nline; k++) {
+            PetscReal x = R[k];
+            PetscInt  ni;
+            if (!(x == x)) {
+              done = 1;
+              break;
+            }
+            ni = ZoneIntervals(lines[k], S->beam[l], S->draught[l], iv, 16);
+            if (k < nline - 1) PetscCall(RiskDensityAddKernel(dens[b][dir * nreg + r][l][dir == RISK_NORTH ? k : nline - 2 - k], RISK_SHAPE_CONSTANT, x, 0, w));
+            PetscReal side[2];
+            if (KernelZoneFraction(RISK_SHAPE_CONSTANT, x, 0, iv, ni, side) >= 1) {
+              done = 1;
+              break;
+            }
+          }
+          if (R[nline + 4] == R[nline + 4]) {
+            sogsum[dir][l * nreg + r] += R[nline + 4];
+            sogw[dir][l * nreg + r] += 1;
+          }
+          if (done) {
+            pg[b][dir * nreg + r] += w;
+            S->p_ground_class[(dir * nl + l) * nreg + r] += w;
+            S->balance[dir][1] += w;
+            break;
+          }
+          if (step == nreg - 1) S->balance[dir][2] += w;
+        }
+      }
+      PetscCall(PetscFree(rec));
+    }
+    PetscCall(PetscFree(perm));
+  }
+  for (int dir = 0; dir < 2; dir++)
+    for (PetscInt q = 0; q < nl * nreg; q++) sogsum[dir][q] = sogw[dir][q] > 0 ? sogsum[dir][q] / sogw[dir][q] : NAN;
+  /* figures from all samples, and batch means for the 95 % intervals (t with NBATCH-1 dof) */
+  for (PetscInt r = 0; r < nreg; r++) {
+    RiskRegionResult  batch[NBATCH], *res = &S->res[r];
+    RiskDensity     **all[2];
+    const PetscReal   t975 = 2.093; /* Student t, 19 degrees of freedom */
+    for (int dir = 0; dir < 2; dir++) {
+      PetscCall(PetscMalloc1(nl, &all[dir]));
+      for (PetscInt l = 0; l < nl; l++) {
+        PetscCall(PetscMalloc1(S->region[r].ncheck + 1, &all[dir][l]));
+        for (PetscInt k = 0; k < S->region[r].ncheck; k++) {
+          PetscCall(RiskDensityCreate(0, S->region[r].check[k].length, cell, &all[dir][l][k]));
+          for (int b = 0; b < NBATCH; b++) PetscCall(RiskDensityAXPY(all[dir][l][k], 1.0, dens[b][dir * nreg + r][l][k]));
+        }
+      }
+      res->p_ground[dir] = 0;
+      for (int b = 0; b < NBATCH; b++) res->p_ground[dir] += pg[b][dir * nreg + r];
+    }
+    PetscCall(RegionFigures(S, r, all, sogsum, res));
+    for (int b = 0; b < NBATCH; b++) {
+      RiskDensity **db[2] = {dens[b][r], dens[b][nreg + r]};
+      PetscCall(PetscMemzero(&batch[b], sizeof(batch[b])));
+      /* a batch is a study of n/NBATCH transits: scale its masses up */
+      for (int dir = 0; dir < 2; dir++)
+        for (PetscInt l = 0; l < nl; l++)
+          for (PetscInt k = 0; k < S->region[r].ncheck; k++) {
+            PetscCall(RiskDensityZero(all[dir][l][k]));
+            PetscCall(RiskDensityAXPY(all[dir][l][k], NBATCH, db[dir][l][k]));
+          }
+      batch[b].p_ground[0] = NBATCH * pg[b][r];
+      batch[b].p_ground[1] = NBATCH * pg[b][nreg + r];
+      {
+        /* the class overlaps of a batch must not overwrite the study's */
+        PetscReal *keep;
+        PetscCall(PetscMalloc1(nl * nl * nreg, &keep));
+        PetscCall(PetscArraycpy(keep, S->p_overlap_class, nl * nl * nreg));
+        PetscCall(RegionFigures(S, r, all, sogsum, &batch[b]));
+        PetscCall(PetscArraycpy(S->p_overlap_class, keep, nl * nl * nreg));
+        PetscCall(PetscFree(keep));
+      }
+    }
+    {
+      PetscReal m, v;
+#define INTERVAL(field, out) \
+  do { \
+    m = 0; \
+    v = 0; \
+    for (int b = 0; b < NBATCH; b++) m += batch[b].field / NBATCH; \
+    for (int b = 0; b < NBATCH; b++) v += PetscSqr(batch[b].field - m) / (NBATCH - 1); \
+    (out)[0] = res->field - t975 * PetscSqrtReal(v / NBATCH); \
+    (out)[1] = res->field + t975 * PetscSqrtReal(v / NBATCH); \
+  } while (0)
+      INTERVAL(xi, res->xi_ci);
+      INTERVAL(lambda[0], res->lambda_ci[0]);
+      INTERVAL(lambda[1], res->lambda_ci[1]);
+      for (int c = 0; c < 4; c++) INTERVAL(accidents[c], res->accidents_ci[c]);
+#undef INTERVAL
+    }
+    for (int dir = 0; dir < 2; dir++) {
+      for (PetscInt l = 0; l < nl; l++) {
+        for (PetscInt k = 0; k < S->region[r].ncheck; k++) PetscCall(RiskDensityDestroy(&all[dir][l][k]));
+        PetscCall(PetscFree(all[dir][l]));
+      }
+      PetscCall(PetscFree(all[dir]));
+    }
+  }
+  for (int b = 0; b < NBATCH; b++) {
+    PetscCall(DensitiesDestroy(S, &dens[b]));
+    PetscCall(PetscFree(pg[b]));
+  }
+  PetscCall(PetscFree4(sogsum[0], sogsum[1], sogw[0], sogw[1]));
+  PetscFunctionReturn(0);
+}
+
+/* ------------------------------------------------------------ running and results */
+
+PetscErrorCode RiskStudyRun(RiskStudy S)
+{
+  PetscFunctionBegin;
+  PetscCheck(S->have_traffic, S->comm, PETSC_ERR_ARG_WRONGSTATE, "the study has no traffic description");
+  PetscCheck(S->nregion > 0, S->comm, PETSC_ERR_ARG_WRONGSTATE, "the study has no regions");
+  PetscCheck(S->run && S->hull, S->comm, PETSC_ERR_ARG_WRONGSTATE, "the study has no navigation runner");
+  PetscCall(SetUpClasses(S));
+  PetscCall(PetscMemzero(S->balance, sizeof(S->balance)));
+  S->runs = 0;
+  if (S->method == RISK_METHOD_DISCRETE) PetscCall(RunDiscrete(S));
+  else PetscCall(RunSampled(S));
+  /* the per-class grounding probabilities are per transit of the whole direction: they add up to
+     the region's */
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStudyGetRegionResults(RiskStudy S, PetscInt *n, const RiskRegionResult **res)
+{
+  PetscFunctionBegin;
+  *n   = S->nregion;
+  *res = S->res;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStudyGetClassResults(RiskStudy S, PetscInt *nloa, const PetscReal **edges, const PetscReal **pg, const PetscReal **po)
+{
+  PetscFunctionBegin;
+  if (nloa) *nloa = S->nloa;
+  if (edges) *edges = S->loa_edges;
+  if (pg) *pg = S->p_ground_class;
+  if (po) *po = S->p_overlap_class;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStudyGetBalance(RiskStudy S, PetscReal balance[2][3])
+{
+  PetscFunctionBegin;
+  PetscCall(PetscArraycpy(&balance[0][0], &S->balance[0][0], 6));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStudyGetRunCount(RiskStudy S, PetscInt64 *runs)
+{
+  PetscFunctionBegin;
+  *runs = S->runs;
+  PetscFunctionReturn(0);
+}

@@ -1,0 +1,158 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The risk study on a synthetic strait with an analytic navigation model: probability conservation,
+   Q scaling, mirror symmetry, discretised vs sampled agreement, bit-identical reruns. */
+#include "bogaz_risk.h"
+#include "bogaz_test.h"
+
+#include <math.h>
+#include <string.h>
+
+#define NREG   3
+#define NCHECK 6
+#define WIDTH  1000.0
+
+/* Lateral drift grows along the region with the handling error and the delay, mirrored for the
+   southbound direction: x_k = x_in + s (k + 1) (alpha (eps - 1) + beta tau), s = +1 north, -1 south. */
+static PetscErrorCode Runner(void *ctx, PetscInt dir, PetscInt region, PetscReal loa, PetscReal x_in, PetscReal heading, PetscReal sog, PetscReal eps, PetscReal tau, RiskRun *run)
+{
+  PetscReal s = dir == RISK_NORTH ? 1 : -1, drift = 120 * (eps - 1) + 0.6 * tau * (1 + loa / 400);
+  (void)ctx;
+  (void)heading;
+  (void)sog;
+  (void)region;
+  run->nline = NCHECK + 1;
+  for (PetscInt k = 0; k <= NCHECK; k++) run->x[k] = x_in + s * (k + 1) * drift / (NCHECK + 1);
+  run->contact      = PETSC_FALSE;
+  run->exit_heading = dir == RISK_NORTH ? 0 : PETSC_PI;
+  run->exit_sog     = 5 + loa / 200;
+  run->mean_sog     = 5 + loa / 200;
+  return 0;
+}
+
+static PetscErrorCode Hull(void *ctx, PetscReal loa, PetscReal *B, PetscReal *T)
+{
+  (void)ctx;
+  *B = loa / 6.5;
+  *T = loa / 20;
+  return 0;
+}
+
+static RiskLine Line(PetscReal s)
+{
+  RiskLine L;
+  memset(&L, 0, sizeof(L));
+  L.length   = WIDTH;
+  L.wet_lo   = 280; /* shores 100-120 m beyond the lanes: grounding is not a far tail */
+  L.wet_hi   = 720;
+  L.chainage = s;
+  L.lane[RISK_NORTH] = 580; /* mirror images about the middle of the line */
+  L.lane[RISK_SOUTH] = 420;
+  return L;
+}
+
+static PetscErrorCode Setup(RiskStudy S, RiskTraffic *T, RiskRegion reg[], RiskLine st[], RiskLine chk[][NCHECK])
+{
+  PetscFunctionBegin;
+  for (PetscInt r = 0; r <= NREG; r++) st[r] = Line(2000.0 * r);
+  for (PetscInt r = 0; r < NREG; r++) {
+    for (PetscInt k = 0; k < NCHECK; k++) chk[r][k] = Line(2000.0 * r + 250.0 * (k + 1));
+    memset(&reg[r], 0, sizeof(reg[r]));
+    reg[r].ncheck = NCHECK;
+    reg[r].check  = chk[r];
+    reg[r].length = 2000;
+  }
+  PetscCall(RiskStudySetTraffic(S, T));
+  PetscCall(RiskStudySetRegions(S, NREG, reg, st));
+  PetscCall(RiskStudySetRunner(S, Runner, Hull, NULL));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Study(RiskTraffic *T, RiskMethod m, RiskShape shape, PetscInt nsamp, RiskRegionResult out[NREG], PetscReal bal[2][3])
+{
+  RiskStudy               S;
+  RiskRegion              reg[NREG];
+  RiskLine                st[NREG + 1], chk[NREG][NCHECK];
+  const RiskRegionResult *res;
+  PetscInt                n;
+
+  PetscFunctionBegin;
+  PetscCall(RiskStudyCreate(PETSC_COMM_WORLD, &S));
+  PetscCall(Setup(S, T, reg, st, chk));
+  PetscCall(RiskStudySetMethod(S, m));
+  PetscCall(RiskStudySetShape(S, shape));
+  PetscCall(RiskStudySetBins(S, 3, 9, 15, 7));
+  if (nsamp) PetscCall(RiskStudySetSamples(S, nsamp, 7));
+  PetscCall(RiskStudyRun(S));
+  PetscCall(RiskStudyGetRegionResults(S, &n, &res));
+  PetscCall(PetscArraycpy(out, res, NREG));
+  if (bal) PetscCall(RiskStudyGetBalance(S, bal));
+  PetscCall(RiskStudyDestroy(&S));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Run(void)
+{
+  RiskTraffic      T;
+  RiskRegionResult a[NREG], b[NREG], mc[NREG];
+  PetscReal        bal[2][3];
+
+  PetscFunctionBegin;
+  PetscCall(RiskTrafficLoad(BOGAZ_DATADIR "/bosphorus/traffic.json", &T));
+  /* a wider spread of errors than the Bosphorus file, so that ships reach the shore */
+  T.epsilon.sd = 0.25;
+  T.epsilon.lo = 0.3;
+  T.epsilon.hi = 1.7;
+
+  /* 1. probability mass is conserved: grounded + exited = entered, for every shape function */
+  for (int sh = 0; sh < 3; sh++) {
+    PetscCall(Study(&T, RISK_METHOD_DISCRETE, (RiskShape)sh, 0, a, bal));
+    for (int dir = 0; dir < 2; dir++) {
+      EXPECT(PetscAbsReal(bal[dir][0] - 1) < 1e-12, "%s: entering mass %.15g", RiskShapeName((RiskShape)sh), (double)bal[dir][0]);
+      EXPECT(PetscAbsReal(bal[dir][1] + bal[dir][2] - bal[dir][0]) < 1e-12, "%s dir %d: grounded %.15g + exited %.15g != entered %.15g", RiskShapeName((RiskShape)sh), dir, (double)bal[dir][1], (double)bal[dir][2], (double)bal[dir][0]);
+      EXPECT(bal[dir][1] > 1e-4, "%s dir %d: nobody grounds (%g): the test would not test grounding", RiskShapeName((RiskShape)sh), dir, (double)bal[dir][1]);
+    }
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%-8s: P(ground) north %.5f south %.5f; xi region 0 %.4g\n", RiskShapeName((RiskShape)sh), (double)bal[0][1], (double)bal[1][1], (double)a[0].xi));
+  }
+  /* 2. xi scales with Q^2 and Lambda with Q */
+  PetscCall(Study(&T, RISK_METHOD_DISCRETE, RISK_SHAPE_LINEAR, 0, a, NULL));
+  PetscCall(RiskTrafficSetTransits(&T, 2 * T.transits_per_year));
+  PetscCall(Study(&T, RISK_METHOD_DISCRETE, RISK_SHAPE_LINEAR, 0, b, NULL));
+  PetscCall(RiskTrafficSetTransits(&T, T.transits_per_year / 2));
+  for (int r = 0; r < NREG; r++) {
+    EXPECT(PetscAbsReal(b[r].xi - 4 * a[r].xi) <= 1e-12 * b[r].xi && a[r].xi > 0, "region %d: xi(2Q) = %.15g, 4 xi(Q) = %.15g", r, (double)b[r].xi, (double)(4 * a[r].xi));
+    for (int dir = 0; dir < 2; dir++) EXPECT(PetscAbsReal(b[r].lambda[dir] - 2 * a[r].lambda[dir]) <= 1e-12 * b[r].lambda[dir], "region %d dir %d: Lambda(2Q) = %.15g, 2 Lambda(Q) = %.15g", r, dir, (double)b[r].lambda[dir], (double)(2 * a[r].lambda[dir]));
+    EXPECT(PetscAbsReal(b[r].head_on_candidates - 4 * a[r].head_on_candidates) <= 1e-12 * b[r].head_on_candidates, "region %d: head-on candidates do not scale with Q^2", r);
+  }
+  /* 3. mirror symmetry: the strait, the lanes and the drift are mirror images for the two
+        directions, so the southbound ship meets in its k-th region what the northbound meets in
+        its k-th */
+  for (int r = 0; r < NREG; r++) EXPECT(PetscAbsReal(a[r].p_ground[RISK_NORTH] - a[NREG - 1 - r].p_ground[RISK_SOUTH]) <= 1e-12, "region %d: P(ground) north %.15g vs mirrored south %.15g", r, (double)a[r].p_ground[RISK_NORTH], (double)a[NREG - 1 - r].p_ground[RISK_SOUTH]);
+  /* 4. bit-identical reruns */
+  PetscCall(Study(&T, RISK_METHOD_DISCRETE, RISK_SHAPE_LINEAR, 0, b, NULL));
+  EXPECT(!memcmp(a, b, sizeof(a)), "discretised rerun differs");
+  PetscCall(Study(&T, RISK_METHOD_MONTECARLO, RISK_SHAPE_CONSTANT, 4000, mc, NULL));
+  PetscCall(Study(&T, RISK_METHOD_MONTECARLO, RISK_SHAPE_CONSTANT, 4000, b, NULL));
+  EXPECT(!memcmp(mc, b, sizeof(mc)), "Monte Carlo rerun with the same seed differs");
+  /* 5. the discretised method lies inside the sampling interval of Monte Carlo and LHS */
+  for (int m = RISK_METHOD_MONTECARLO; m <= RISK_METHOD_LHS; m++) {
+    PetscCall(Study(&T, (RiskMethod)m, RISK_SHAPE_CONSTANT, 20000, mc, NULL));
+    for (int r = 0; r < NREG; r++) {
+      PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s region %d: Lambda north %.2f in [%.2f, %.2f] (discretised %.2f); xi %.4g in [%.4g, %.4g] (discretised %.4g)\n", RiskMethodName((RiskMethod)m), r, (double)mc[r].lambda[0], (double)mc[r].lambda_ci[0][0], (double)mc[r].lambda_ci[0][1], (double)a[r].lambda[0], (double)mc[r].xi, (double)mc[r].xi_ci[0], (double)mc[r].xi_ci[1], (double)a[r].xi));
+      for (int dir = 0; dir < 2; dir++) EXPECT(a[r].lambda[dir] >= mc[r].lambda_ci[dir][0] && a[r].lambda[dir] <= mc[r].lambda_ci[dir][1], "%s region %d dir %d: discretised Lambda %.4g outside [%.4g, %.4g]", RiskMethodName((RiskMethod)m), r, dir, (double)a[r].lambda[dir], (double)mc[r].lambda_ci[dir][0], (double)mc[r].lambda_ci[dir][1]);
+      EXPECT(a[r].xi >= mc[r].xi_ci[0] && a[r].xi <= mc[r].xi_ci[1], "%s region %d: discretised xi %.4g outside [%.4g, %.4g]", RiskMethodName((RiskMethod)m), r, (double)a[r].xi, (double)mc[r].xi_ci[0], (double)mc[r].xi_ci[1]);
+    }
+  }
+  /* 6. a study without its parts is refused */
+  {
+    RiskStudy S;
+    PetscCall(RiskStudyCreate(PETSC_COMM_WORLD, &S));
+    EXPECT_ERROR(PETSC_ERR_ARG_WRONGSTATE, RiskStudyRun(S));
+    EXPECT_ERROR(PETSC_ERR_ARG_OUTOFRANGE, RiskStudySetBins(S, 0, 1, 1, 1));
+    EXPECT_ERROR(PETSC_ERR_ARG_OUTOFRANGE, RiskStudySetSamples(S, 3, 1));
+    PetscCall(RiskStudyDestroy(&S));
+  }
+  PetscCall(RiskTrafficDestroy(&T));
+  PetscFunctionReturn(0);
+}
+
+BOGAZ_TEST_MAIN(Run)
