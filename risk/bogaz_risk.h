@@ -3,7 +3,7 @@
 #ifndef BOGAZ_RISK_H
 #define BOGAZ_RISK_H
 
-#include <petscsys.h>
+#include "bogaz_mesh.h"
 
 #if defined(__cplusplus)
 extern "C" {
@@ -210,6 +210,10 @@ PetscErrorCode RiskStudyGetClassResults(RiskStudy study, PetscInt *nloa, const P
 PetscErrorCode RiskStudyGetBalance(RiskStudy study, PetscReal balance[2][3]);
 /* Navigation runs made. */
 PetscErrorCode RiskStudyGetRunCount(RiskStudy study, PetscInt64 *runs);
+
+/* Study progress: called after each region of each direction (done of total), on every rank. */
+typedef PetscErrorCode (*RiskMonitorFn)(void *ctx, PetscInt done, PetscInt total);
+PetscErrorCode RiskStudySetMonitor(RiskStudy study, RiskMonitorFn fn, void *ctx);
 
 #if defined(__cplusplus)
 }

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# risk module: traffic description, checkline distributions, casualty model.
+# risk module: traffic description, checkline distributions, propagation, casualty model.
 risk_inc = include_directories('.')
 bogaz_risk_lib = static_library('bogaz_risk',
   'traffic.c', 'density.c', 'study.c',

@@ -34,6 +34,8 @@ struct _p_RiskStudy {
   RiskRegionResult *res;
   PetscReal   *p_ground_class, *p_overlap_class; /* [(dir*nloa + l)*nregion + r], [(l*nloa + l')*nregion + r] */
   PetscReal    balance[2][3];
+  RiskMonitorFn monitor;
+  void        *monitor_ctx;
 };
 
 static const char *method_names[] = {"discrete", "montecarlo", "lhs"};
@@ -244,6 +246,14 @@ PetscErrorCode RiskStudySetBends(RiskStudy S, PetscInt n, const PetscInt region[
     S->bend_dist[0][b] = dn[b];
     S->bend_dist[1][b] = ds[b];
   }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStudySetMonitor(RiskStudy S, RiskMonitorFn fn, void *ctx)
+{
+  PetscFunctionBegin;
+  S->monitor     = fn;
+  S->monitor_ctx = ctx;
   PetscFunctionReturn(0);
 }
 
@@ -736,6 +746,7 @@ static PetscErrorCode RunDiscrete(RiskStudy S)
         PetscCall(PetscFree(rec));
         PetscCall(RiskDensityDestroy(&entry));
         entry = exitd;
+        if (S->monitor) PetscCall(S->monitor(S->monitor_ctx, (dir * nl + l) * nreg + step + 1, 2 * nl * nreg));
       }
       {
         PetscReal tot, below, above;
@@ -851,6 +862,7 @@ static PetscErrorCode RunSampled(RiskStudy S)
         }
       }
       PetscCall(ShareRecords(S, rec, nc * slen));
+      if (S->monitor) PetscCall(S->monitor(S->monitor_ctx, dir * n + c0 + nc, 2 * n));
       /* accumulate in sample order, identically on every rank */
       for (PetscInt q = 0; q < nc; q++) {
         PetscInt  i = c0 + q, b = i % NBATCH, l;

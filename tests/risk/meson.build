@@ -4,4 +4,13 @@ risk_test_inc = include_directories('..')
 foreach t : ['test_density', 'test_traffic', 'test_study']
   exe = executable(t, t + '.c', dependencies : bogaz_risk_dep, include_directories : risk_test_inc)
   test(t, exe, suite : ['risk', 'unit'], workdir : meson.current_build_dir(), timeout : 120)
+  if t == 'test_study'
+    test_study_exe = exe
+  endif
 endforeach
+
+mpiexec = find_program('mpiexec', required : false)
+if mpiexec.found()
+  test('study_ranks', find_program('ranks.sh'), args : [test_study_exe], suite : ['risk', 'mpi'], timeout : 300,
+    is_parallel : false)
+endif

@@ -90,11 +90,25 @@ static PetscErrorCode Study(RiskTraffic *T, RiskMethod m, RiskShape shape, Petsc
   PetscFunctionReturn(0);
 }
 
+/* Print every figure bit for bit (hexadecimal floats), for comparing runs on 1 and 2 ranks. */
+static PetscErrorCode Dump(const char *what, const RiskRegionResult res[NREG])
+{
+  PetscFunctionBegin;
+  for (int r = 0; r < NREG; r++) {
+    const PetscReal *v = (const PetscReal *)&res[r];
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s %d:", what, r));
+    for (size_t k = 0; k < sizeof(RiskRegionResult) / sizeof(PetscReal); k++) PetscCall(PetscPrintf(PETSC_COMM_WORLD, " %a", (double)v[k]));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "\n"));
+  }
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode Run(void)
 {
   RiskTraffic      T;
   RiskRegionResult a[NREG], b[NREG], mc[NREG];
   PetscReal        bal[2][3];
+  PetscBool        dump = PETSC_FALSE;
 
   PetscFunctionBegin;
   PetscCall(RiskTrafficLoad(BOGAZ_DATADIR "/bosphorus/traffic.json", &T));
@@ -102,6 +116,17 @@ static PetscErrorCode Run(void)
   T.epsilon.sd = 0.25;
   T.epsilon.lo = 0.3;
   T.epsilon.hi = 1.7;
+  PetscCall(PetscOptionsGetBool(NULL, NULL, "-dump", &dump, NULL));
+  if (dump) {
+    PetscCall(Study(&T, RISK_METHOD_DISCRETE, RISK_SHAPE_LINEAR, 0, a, NULL));
+    PetscCall(Dump("discrete", a));
+    PetscCall(Study(&T, RISK_METHOD_MONTECARLO, RISK_SHAPE_CONSTANT, 2000, a, NULL));
+    PetscCall(Dump("montecarlo", a));
+    PetscCall(Study(&T, RISK_METHOD_LHS, RISK_SHAPE_CONSTANT, 2000, a, NULL));
+    PetscCall(Dump("lhs", a));
+    PetscCall(RiskTrafficDestroy(&T));
+    PetscFunctionReturn(0);
+  }
 
   /* 1. probability mass is conserved: grounded + exited = entered, for every shape function */
   for (int sh = 0; sh < 3; sh++) {
