@@ -1,3 +1,4 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 subdir('mesh')
+subdir('vessel')
 subdir('risk')

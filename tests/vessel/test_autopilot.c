@@ -1,0 +1,77 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Tests of the study's rudder program (Newton through the ship model) for 45 and 80 deg bends, calm and in a current. */
+#include "bogaz_test.h"
+#include "bogaz_vessel.h"
+
+#include <math.h>
+
+#define DEG (PETSC_PI / 180)
+#define KNOT (1852.0 / 3600.0)
+
+static PetscErrorCode TestProgramShape(void)
+{
+  PetscReal g[3] = {20 * DEG, -10 * DEG, 100}, rate = 2.32 * DEG;
+
+  PetscFunctionBegin;
+  EXPECT(ShipRudderProgram(g, rate, 0) == 0, "program starts amidships");
+  EXPECT(PetscAbsReal(ShipRudderProgram(g, rate, 5) - 5 * rate) < 1e-15, "program ramps at the rate limit");
+  EXPECT(PetscAbsReal(ShipRudderProgram(g, rate, 40) - g[0]) < 1e-15, "program holds gamma1");
+  EXPECT(PetscAbsReal(ShipRudderProgram(g, rate, 52) - (g[0] - 2 * rate)) < 1e-12, "program ramps towards gamma2 after T/2");
+  EXPECT(PetscAbsReal(ShipRudderProgram(g, rate, 99) - g[1]) < 1e-15, "program holds gamma2");
+  EXPECT(PetscAbsReal(ShipRudderProgram(g, rate, 200)) < 1e-15, "program ends amidships");
+  PetscFunctionReturn(0);
+}
+
+/* A bend of angle phi (starboard positive) met by the isosceles-triangle rule: ship and
+   destination at the same distance a from the intersection of the heading line with the route. */
+static PetscErrorCode Bend(Ship ship, PetscReal phi, PetscReal a, const PetscReal cur[2], PetscReal U)
+{
+  BogazCurrent c;
+  ShipState    st;
+  PetscReal    n, g[3] = {0, 0, 0}, res, dRx = a + a * PetscCosReal(phi), dRy = a * PetscSinReal(phi), e[3];
+  PetscBool    conv, out;
+  PetscInt     its;
+  ShipParticulars p;
+
+  PetscFunctionBegin;
+  PetscCall(ShipGetParticulars(ship, &p));
+  PetscCall(ShipPropellerForSpeed(ship, U, &n));
+  PetscCall(BogazCurrentCreateUniform(PETSC_COMM_WORLD, cur[0], cur[1], &c));
+  PetscCall(ShipStateInit(ship, c, 0, 0, 0, 0, U, &st));
+  PetscCall(ShipRudderProgramSolve(ship, n, &st, cur, dRx, dRy, phi, g, &conv, &its, &res));
+  EXPECT(conv, "Newton failed for a %.0f deg bend (L %.0f m, current %.2f, %.2f m/s): residual %g after %" PetscInt_FMT " iterations", (double)(phi / DEG), (double)p.L, (double)cur[0], (double)cur[1], (double)res, its);
+  /* replay the program through the ship model: the constraints hold */
+  PetscCall(ShipAdvance(ship, c, n, g[0], 0.5 * g[2], &st, &out));
+  PetscCall(ShipAdvance(ship, c, n, g[1], g[2], &st, &out));
+  e[0] = st.y, e[1] = st.x, e[2] = st.psi;
+  EXPECT(PetscAbsReal(e[0] - dRx) < 0.011 * p.L && PetscAbsReal(e[1] - dRy) < 0.011 * p.L && PetscAbsReal(e[2] - phi) < 0.6 * DEG, "replayed program misses: (%.1f, %.1f) m, %.2f deg; wanted (%.1f, %.1f) m, %.1f deg", (double)e[0], (double)e[1], (double)(e[2] / DEG), (double)dRx, (double)dRy, (double)(phi / DEG));
+  EXPECT(PetscAbsReal(g[0]) <= p.rudder_max && PetscAbsReal(g[1]) <= p.rudder_max && g[2] > 0, "program out of bounds: %g, %g deg, %g s", (double)(g[0] / DEG), (double)(g[1] / DEG), (double)g[2]);
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "L %3.0f m, bend %+3.0f deg, current (%+.1f, %+.1f): gamma1 %+6.2f deg, gamma2 %+6.2f deg, T %6.1f s, %" PetscInt_FMT " Newton its, residual %.2e\n", (double)p.L, (double)(phi / DEG), (double)cur[0], (double)cur[1], (double)(g[0] / DEG), (double)(g[1] / DEG), (double)g[2], its < 0 ? -its : its, (double)res));
+  PetscCall(BogazCurrentDestroy(&c));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Run(void)
+{
+  const PetscReal currents[3][2] = {{0, 0}, {0.8, 0}, {0, -1.2}}; /* calm, cross current from port, ahead current */
+  const PetscReal loas[2]        = {50, 200};
+
+  PetscFunctionBegin;
+  PetscCall(TestProgramShape());
+  for (int l = 0; l < 2; l++) {
+    Ship ship;
+    PetscCall(ShipCreate(PETSC_COMM_WORLD, &ship));
+    PetscCall(ShipSetLOA(ship, loas[l]));
+    PetscCall(ShipSetUp(ship));
+    for (int c = 0; c < 3; c++) {
+      for (int b = 0; b < 2; b++) {
+        PetscReal phi = (b ? 80 : 45) * DEG * (c == 1 ? -1 : 1);
+        PetscCall(Bend(ship, phi, PetscMax(6 * loas[l], 800.0) * 0.5, currents[c], 10 * KNOT));
+      }
+    }
+    PetscCall(ShipDestroy(&ship));
+  }
+  PetscFunctionReturn(0);
+}
+
+BOGAZ_TEST_MAIN(Run)

@@ -1,0 +1,316 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* bogaz vessel module: 3-DOF MMG ship model in a sampled current, manoeuvring tests, route-following autopilots. */
+#ifndef BOGAZ_VESSEL_H
+#define BOGAZ_VESSEL_H
+
+#include "bogaz_mesh.h"
+
+#if defined(__cplusplus)
+extern "C" {
+#endif
+
+/* ------------------------------------------------------------------------------------- */
+/* Conventions                                                                            */
+/* ------------------------------------------------------------------------------------- */
+/* Earth frame: the projected grid, x east, y north (m). Heading psi: clockwise from grid north
+   (rad), so the bow points along (sin psi, cos psi). Body frame: x forward, y to starboard,
+   origin at midship; u, v are velocities over ground of the midship point in the body frame
+   (m/s), r the yaw rate (rad/s, positive turning to starboard), delta the rudder angle (rad,
+   positive to starboard, i.e. an order that turns the ship to starboard). */
+
+/* ------------------------------------------------------------------------------------- */
+/* Currents: a uniform field or a scenario file written by the solver                    */
+/* ------------------------------------------------------------------------------------- */
+#define BOGAZ_SCENARIO_FORMAT_VERSION 1
+
+typedef struct _p_BogazCurrent *BogazCurrent;
+
+/* A uniform, steady current (east, north components, m/s) over unbounded deep water. */
+PetscErrorCode BogazCurrentCreateUniform(MPI_Comm comm, PetscReal ue, PetscReal vn, BogazCurrent *cur);
+/* Change the value of a uniform current (error for a scenario current). */
+PetscErrorCode BogazCurrentSetUniform(BogazCurrent cur, PetscReal ue, PetscReal vn);
+/* Read the scenario of a scenario file (format "bogaz-scenario" v1) whose delta_eta_m matches
+   delta_eta (m) within 1e-6 m: its mesh, u, v (nodes) and u_edge, v_edge (edge midpoints),
+   all time levels of a transient scenario. Fails naming the file and listing the available
+   delta_eta when none matches. Collective (every rank reads). */
+PetscErrorCode BogazCurrentCreateFromScenario(MPI_Comm comm, const char path[], PetscReal delta_eta, BogazCurrent *cur);
+PetscErrorCode BogazCurrentDestroy(BogazCurrent *cur);
+/* Scenario name, kind ("uniform", "steady", "transient") and time span (s; 0, 0 if steady). */
+PetscErrorCode BogazCurrentGetInfo(BogazCurrent cur, const char **name, const char **kind, PetscReal *t0, PetscReal *t1);
+/* Mesh of a scenario current (NULL for a uniform one). Borrowed. */
+PetscErrorCode BogazCurrentGetMesh(BogazCurrent cur, BogazMesh *mesh);
+
+/* Sample the current at (x, y) and time t (s; clamped to the span of a transient scenario):
+   velocity uv (east, north, m/s) by P2 interpolation from the nodal and edge-midpoint values
+   as the solver discretises it, linear in time; optional duv = (du/dt, dv/dt, du/dx, du/dy,
+   dv/dx, dv/dy) in s^-1 and (m/s)/s. *hint is a triangle index (-1 if unknown) updated to the
+   triangle found. Returns 0 in the water, -1 outside it (uv, duv set to 0). Pure. */
+int BogazCurrentSample(BogazCurrent cur, PetscReal t, PetscReal x, PetscReal y, PetscInt *hint, PetscReal uv[2],
+                       PetscReal duv[6]);
+/* Still-water depth (m, P1 from /mesh/depth) at (x, y): +inf for a uniform current or a mesh
+   without depth, -1 outside the water. Pure. */
+PetscReal BogazCurrentDepth(BogazCurrent cur, PetscReal x, PetscReal y, PetscInt *hint);
+/* Distance (m) to the nearest wall (+inf for a uniform current). Pure. */
+PetscReal BogazCurrentWallDistance(BogazCurrent cur, PetscReal x, PetscReal y);
+
+/* ------------------------------------------------------------------------------------- */
+/* Ship particulars and hydrodynamic coefficients                                         */
+/* ------------------------------------------------------------------------------------- */
+typedef struct {
+  PetscReal loa;          /* length over all, m */
+  PetscReal L;            /* length between perpendiculars, m (the MMG reference length) */
+  PetscReal B, d, Cb;     /* beam, draught (m), block coefficient */
+  PetscReal xG;           /* centre of gravity forward of midship, m */
+  PetscReal volume;       /* displacement volume, m^3 */
+  PetscReal kzz;          /* yaw radius of gyration / L */
+  PetscReal DP;           /* propeller diameter, m */
+  PetscReal AR, HR;       /* movable rudder area (m^2) and span (m) */
+  PetscReal rudder_max;   /* rad */
+  PetscReal rudder_rate;  /* rad/s */
+  PetscReal rudder_stall; /* effective angle of attack beyond which the rudder stalls, rad */
+  PetscReal service_speed; /* m/s, used by the regressions */
+} ShipParticulars;
+
+/* MMG coefficients in the non-dimensional form of Yasukawa & Yoshimura (2015). */
+typedef struct {
+  PetscReal mx, my, Jz; /* added masses (1/2 rho L^2 d) and added moment of inertia (1/2 rho L^4 d) */
+  PetscReal R0, Xvv, Xvr, Xrr, Xvvvv;
+  PetscReal Yv, Yr, Yvvv, Yvvr, Yvrr, Yrrr;
+  PetscReal Nv, Nr, Nvvv, Nvvr, Nvrr, Nrrr;
+  PetscReal tP, wP0, k0, k1, k2, xP, C1, C2_plus, C2_minus; /* propeller; C2 for beta_P > 0 / <= 0 */
+  PetscReal tR, aH, xH, xR, gammaR_minus, gammaR_plus, lR, eps, kappa, falpha; /* rudder; gamma_R for beta_R < 0 / >= 0 */
+} ShipCoefficients;
+
+/* Particulars of the regression family for a length over all (m), documented in ship.c
+   (Watson's L/B, Watson-Gilfillan C_b from the Froude number, D_P, A_R, H_R from L and d). */
+PetscErrorCode ShipParticularsFromLOA(PetscReal loa, ShipParticulars *p);
+/* Particulars from main dimensions L, B, d (m) and C_b; the rest from the same regressions. */
+PetscErrorCode ShipParticularsFromMain(PetscReal L, PetscReal B, PetscReal d, PetscReal Cb, ShipParticulars *p);
+/* Check that every particular is finite and positive where it must be (errors name the field). */
+PetscErrorCode ShipParticularsValidate(const ShipParticulars *p);
+
+/* A hull-derivative set: fills every coefficient for the given particulars. */
+typedef PetscErrorCode (*ShipHullFn)(const ShipParticulars *p, ShipCoefficients *c);
+/* Register a hull-derivative set by name ("kvlcc2" and "kijima" are built in). Not collective. */
+PetscErrorCode ShipHullRegister(const char name[], ShipHullFn fn);
+
+/* ------------------------------------------------------------------------------------- */
+/* Ship                                                                                   */
+/* ------------------------------------------------------------------------------------- */
+typedef struct _p_Ship *Ship;
+
+typedef enum { SHIP_INTEGRATOR_RK4 = 0, SHIP_INTEGRATOR_DOPRI5 = 1 } ShipIntegratorType;
+PETSC_EXTERN const char *const ShipIntegratorTypes[];
+
+typedef struct {
+  PetscReal t;          /* s */
+  PetscReal x, y, psi;  /* midship position (m) and heading (rad) */
+  PetscReal u, v, r;    /* over ground, body frame, midship (m/s, m/s, rad/s) */
+  PetscReal delta;      /* actual rudder angle, rad */
+  PetscInt  hint[3];    /* triangle hints for bow, midship, stern */
+} ShipState;
+
+/* Create a ship (defaults: the KVLCC2 preset with the "kvlcc2" hull set, current at midship,
+   RK4). Collective. */
+PetscErrorCode ShipCreate(MPI_Comm comm, Ship *ship);
+PetscErrorCode ShipDestroy(Ship *ship);
+/* Named presets: "kvlcc2" (full scale, Yasukawa & Yoshimura 2015), "kcs" (the container ship
+   L 230 m, B 32.2 m, d 10.8 m, C_b 0.651 given by particulars only). Error lists the presets. */
+PetscErrorCode ShipSetPreset(Ship ship, const char name[]);
+PetscErrorCode ShipSetParticulars(Ship ship, const ShipParticulars *p);
+/* Particulars from a length over all by the regressions; LOA outside 50-200 m is refused at
+   ShipSetUp unless ShipSetForce(ship, PETSC_TRUE). */
+PetscErrorCode ShipSetLOA(Ship ship, PetscReal loa);
+PetscErrorCode ShipSetForce(Ship ship, PetscBool force);
+PetscErrorCode ShipSetHullType(Ship ship, const char name[]);
+/* Current sampled at midship (1) or at bow, midship and stern (3). */
+PetscErrorCode ShipSetCurrentPoints(Ship ship, PetscInt npoints);
+PetscErrorCode ShipSetIntegrator(Ship ship, ShipIntegratorType type, PetscReal dt, PetscReal rtol);
+/* Options (prefix -ship_): -ship_preset, -ship_loa, -ship_force, -ship_hull, -ship_current_points,
+   -ship_integrator, -ship_dt, -ship_rtol, -ship_rudder_rate (deg/s). */
+PetscErrorCode ShipSetFromOptions(Ship ship);
+/* Validate particulars, build the coefficient set and the mass matrix. */
+PetscErrorCode ShipSetUp(Ship ship);
+PetscErrorCode ShipGetParticulars(Ship ship, ShipParticulars *p);
+PetscErrorCode ShipGetCoefficients(Ship ship, ShipCoefficients *c);
+PetscErrorCode ShipGetName(Ship ship, const char **preset, const char **hull);
+/* Number of right-hand-side evaluations so far (for benchmarks). */
+PetscErrorCode ShipGetRHSCount(Ship ship, PetscInt64 *count);
+
+/* Propeller revolutions (rps) for a steady straight run at speed U through the water (m/s). */
+PetscErrorCode ShipPropellerForSpeed(Ship ship, PetscReal U, PetscReal *n);
+
+/* Speeds (m/s): through the water (relative to the current at midship) and over ground. */
+PetscErrorCode ShipStateSpeeds(Ship ship, BogazCurrent cur, const ShipState *st, PetscReal *stw, PetscReal *sog);
+/* Initial state at (x, y), heading psi, moving straight at speed U through the water in the
+   local current (u = U + u_c, v = v_c), rudder amidships. */
+PetscErrorCode ShipStateInit(Ship ship, BogazCurrent cur, PetscReal t, PetscReal x, PetscReal y, PetscReal psi,
+                             PetscReal U, ShipState *st);
+
+/* Integrate from st->t to tend (s) with propeller n (rps) and rudder order delta_cmd (rad),
+   which the rudder follows at its rate limit (limited to +-rudder_max). Fixed-step RK4 (the last
+   step shortened to land on tend) or Dormand-Prince 5(4) with error control. A position outside
+   the water sets *outside and stops at the last state in the water. Not collective; the result
+   is bit-identical on rerun. */
+PetscErrorCode ShipAdvance(Ship ship, BogazCurrent cur, PetscReal n, PetscReal delta_cmd, PetscReal tend, ShipState *st,
+                           PetscBool *outside);
+
+/* Hull contact with shore or bottom, checked at bow, midship and stern. */
+typedef enum { SHIP_EVENT_NONE = 0, SHIP_EVENT_RAMMING = 1, SHIP_EVENT_GROUNDING = 2 } ShipEventType;
+PETSC_EXTERN const char *const ShipEventTypes[];
+typedef struct {
+  ShipEventType type;
+  PetscReal     t, x, y;   /* time (s) and position of the hull point (m) */
+  PetscInt      point;     /* 0 bow, 1 midship, 2 stern */
+  PetscReal     wall_m;    /* distance to the wall at that point, m (negative: outside the water) */
+  PetscReal     depth_m;   /* depth there, m */
+} ShipEvent;
+/* Ramming: a hull point outside the water or within half a beam of the wall; grounding: depth
+   below the draught. Also returns the smallest wall clearance of the three points (m). Pure. */
+PetscErrorCode ShipCheckContact(Ship ship, BogazCurrent cur, ShipState *st, ShipEvent *ev, PetscReal *clearance);
+
+/* ------------------------------------------------------------------------------------- */
+/* Standard manoeuvres (ITTC definitions, IMO MSC.137(76) criteria)                       */
+/* ------------------------------------------------------------------------------------- */
+typedef struct {
+  PetscReal speed;          /* approach speed, m/s (through the water unless over_ground) */
+  PetscBool over_ground;    /* speed is the approach speed over ground in the current */
+  PetscReal rudder;         /* rad, positive to starboard */
+  PetscReal current;        /* m/s along the initial heading (negative: ahead current) */
+  PetscReal current_angle;  /* rad, direction the current flows towards from the initial heading, starboard positive */
+  PetscReal zigzag;         /* 0: turning test; else the zig-zag angle (rad) */
+  PetscReal heading_total;  /* turning: total heading change to run, rad (720 deg in a current) */
+  PetscReal tmax;           /* s */
+  PetscReal sample_dt;      /* track sampling interval, s */
+} ShipManoeuvreSpec;
+
+typedef struct {
+  PetscReal n;                              /* propeller rps */
+  PetscReal U0_water, U0_ground;            /* approach speeds, m/s */
+  PetscReal advance, transfer, tactical_diameter, t90, t180; /* m, s */
+  PetscReal steady_diameter, steady_yaw_rate, steady_speed, speed_loss; /* m, rad/s, m/s, fraction */
+  PetscReal advance_corr, transfer_corr, tactical_corr; /* after IMO's current correction */
+  PetscReal current_est[2], current_imposed[2]; /* (east, north) m/s */
+  PetscBool have_estimate;
+  /* zig-zag */
+  PetscReal overshoot1, overshoot2, t_overshoot1, t_overshoot2, initial_turning_time, initial_turning_distance, period;
+  PetscInt  nrev;
+  /* IMO MSC.137(76) */
+  PetscBool imo_applicable, imo_advance, imo_tactical, imo_initial, imo_overshoot1, imo_overshoot2;
+  PetscReal imo_limit1, imo_limit2;
+  /* track: t, x, y (relative to the start, earth frame rotated so the initial heading is +x and
+     starboard is +y), heading change (rad), rudder (rad), speed through water, speed over ground */
+  PetscInt   ntrack;
+  PetscReal *track; /* 7 per sample; owned, free with ShipManoeuvreResultReset */
+} ShipManoeuvreResult;
+
+PetscErrorCode ShipManoeuvreSpecDefault(ShipManoeuvreSpec *spec);
+/* Run a 35 deg turning test or a zig-zag in calm water or a uniform current. */
+PetscErrorCode ShipManoeuvreRun(Ship ship, const ShipManoeuvreSpec *spec, ShipManoeuvreResult *res);
+PetscErrorCode ShipManoeuvreResultReset(ShipManoeuvreResult *res);
+
+/* ------------------------------------------------------------------------------------- */
+/* Routes and autopilots                                                                  */
+/* ------------------------------------------------------------------------------------- */
+typedef struct _p_ShipRoute *ShipRoute;
+/* A route polyline (m) with cumulative arc length; copied. */
+PetscErrorCode ShipRouteCreate(PetscInt n, const PetscReal xy[], ShipRoute *route);
+PetscErrorCode ShipRouteDestroy(ShipRoute *route);
+PetscErrorCode ShipRouteGetLength(ShipRoute route, PetscReal *length);
+/* Arc length s and signed cross-track offset (m, positive to starboard of the route's direction)
+   of the nearest point; *seg is a segment hint (-1 unknown). Pure. */
+void ShipRouteProject(ShipRoute route, PetscReal x, PetscReal y, PetscInt *seg, PetscReal *s, PetscReal *offset);
+/* Point and direction (heading, rad) at arc length s. Pure. */
+void ShipRoutePoint(ShipRoute route, PetscReal s, PetscReal p[2], PetscReal *heading);
+
+typedef struct _p_ShipAutopilot *ShipAutopilot;
+/* Autopilots are registered by name: "study" (the reference study's manoeuvre decider with
+   a Newton-solved three-parameter rudder program) and "los-pid" (line of sight with a PID
+   heading controller). */
+typedef PetscErrorCode (*ShipAutopilotCreateFn)(ShipAutopilot ap);
+PetscErrorCode ShipAutopilotRegister(const char name[], ShipAutopilotCreateFn fn);
+PetscErrorCode ShipAutopilotCreate(Ship ship, ShipAutopilot *ap);
+PetscErrorCode ShipAutopilotSetType(ShipAutopilot ap, const char name[]);
+/* Pilot errors: handling error epsilon (applied rudder = epsilon x planned) and delay tau (s):
+   the current is perceived as it was tau seconds ago. */
+PetscErrorCode ShipAutopilotSetPilotErrors(ShipAutopilot ap, PetscReal epsilon, PetscReal tau);
+PetscErrorCode ShipAutopilotSetRoute(ShipAutopilot ap, ShipRoute route);
+/* Look-ahead distance of the destination point, m (default max(6 L, 800 m)). */
+PetscErrorCode ShipAutopilotSetLookAhead(ShipAutopilot ap, PetscReal dist);
+/* Options (prefix -ap_): -ap_type, -ap_epsilon, -ap_tau, -ap_lookahead, -ap_newton_max_it. */
+PetscErrorCode ShipAutopilotSetFromOptions(ShipAutopilot ap);
+PetscErrorCode ShipAutopilotSetUp(ShipAutopilot ap);
+PetscErrorCode ShipAutopilotDestroy(ShipAutopilot *ap);
+PetscErrorCode ShipAutopilotGetType(ShipAutopilot ap, const char **name);
+/* Rudder order (rad) at the state st, given the current the ship has sampled (for the delay). */
+PetscErrorCode ShipAutopilotCommand(ShipAutopilot ap, BogazCurrent cur, PetscReal n, const ShipState *st, PetscReal *delta_cmd);
+
+typedef struct {
+  PetscInt manoeuvres;        /* rudder programs solved */
+  PetscInt newton_iterations; /* total */
+  PetscInt newton_damped;     /* solves that needed step damping */
+  PetscInt fallbacks;         /* Newton failures handed to the conventional controller */
+  PetscReal max_residual;     /* largest final residual of a converged solve (non-dimensional) */
+} ShipAutopilotStats;
+PetscErrorCode ShipAutopilotGetStats(ShipAutopilot ap, ShipAutopilotStats *stats);
+
+/* The study's rudder program: from state st with a uniform perceived current (east, north, m/s),
+   find gamma1, gamma2 (rad) and T (s) so that the ship arrives at time T at the point dR (m, in
+   the frame of the initial heading: forward, starboard) with heading change dphi (rad).
+   Returns *converged and the iterations used; gamma = [gamma1, gamma2, T] holds the initial
+   guess on entry (or all zero for the built-in guess). Collective on nothing. */
+PetscErrorCode ShipRudderProgramSolve(Ship ship, PetscReal n, const ShipState *st, const PetscReal current[2],
+                                      PetscReal dRx, PetscReal dRy, PetscReal dphi, PetscReal gamma[3],
+                                      PetscBool *converged, PetscInt *its, PetscReal *residual);
+/* Rudder order of the program at time t after its start (rad). Pure. */
+PetscReal ShipRudderProgram(const PetscReal gamma[3], PetscReal rudder_rate, PetscReal t);
+
+/* ------------------------------------------------------------------------------------- */
+/* Transits                                                                               */
+/* ------------------------------------------------------------------------------------- */
+typedef struct {
+  PetscInt  index;      /* line index (station or checkline) */
+  PetscBool crossed;
+  PetscReal t, x, y;    /* crossing time and point */
+  PetscReal along;      /* position along the line from its first vertex, m */
+  PetscReal offset;     /* cross-track offset from the route there, m */
+} ShipCrossing;
+
+typedef struct {
+  PetscReal   dt_out;       /* track sampling interval, s (default 5) */
+  PetscReal   tmax;         /* s (default 3 h) */
+  PetscReal   offset;       /* initial lateral offset from the route, m (starboard positive) */
+  PetscReal   speed;        /* calm-water speed, m/s (0: 8 kn southbound, 12 kn northbound) */
+  PetscBool   northbound;
+  PetscReal   s_start, s_end; /* arc length range along the route, m (s_end < 0: the end) */
+} ShipTransitSpec;
+
+typedef struct {
+  PetscInt     ntrack;
+  PetscReal   *track;       /* 9 per sample: t, x, y, psi, stw, sog, delta, route offset, rudder order */
+  ShipEvent    event;       /* first contact, if any */
+  PetscReal    min_clearance, min_clearance_x, min_clearance_y, min_clearance_t; /* closest approach to the shore */
+  PetscReal    max_offset;  /* largest |cross-track offset| from the route, m */
+  PetscReal    lane_excess; /* largest |offset| minus the lane half-width (<= 0: stayed in lane) */
+  PetscReal    lane_excess_s;
+  PetscBool    completed;   /* reached s_end */
+  PetscReal    duration, n;
+  PetscInt     nstation, ncheck;
+  ShipCrossing *station, *check;
+  ShipAutopilotStats stats;
+} ShipTransitResult;
+
+PetscErrorCode ShipTransitSpecDefault(ShipTransitSpec *spec);
+/* Lane half-width (m) at a route point: a quarter of the local width of the strait divided by
+   two, i.e. a lane of a quarter of the width centred on the lane mid-line. */
+PetscErrorCode ShipTransitLaneHalfWidth(BogazGeometry geom, PetscReal x, PetscReal y, PetscReal *half);
+/* Sail one transit along route with the autopilot through cur; stations and checklines of geom
+   are recorded where crossed (geom may be NULL). */
+PetscErrorCode ShipTransitRun(Ship ship, ShipAutopilot ap, BogazCurrent cur, ShipRoute route, BogazGeometry geom,
+                              const ShipTransitSpec *spec, ShipTransitResult *res);
+PetscErrorCode ShipTransitResultReset(ShipTransitResult *res);
+
+#if defined(__cplusplus)
+}
+#endif
+#endif

@@ -1,0 +1,199 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* One transit along a route with an autopilot: track, station and checkline crossings, shore clearance, contact events, lane keeping. */
+#include "vessel_impl.h"
+
+#include <math.h>
+
+#define KNOT (1852.0 / 3600.0)
+#define NCOL 9
+
+PetscErrorCode ShipTransitSpecDefault(ShipTransitSpec *s)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscMemzero(s, sizeof(*s)));
+  s->dt_out     = 5;
+  s->tmax       = 3 * 3600;
+  s->northbound = PETSC_TRUE;
+  s->s_end      = -1;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ShipTransitResultReset(ShipTransitResult *r)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFree(r->track));
+  PetscCall(PetscFree(r->station));
+  PetscCall(PetscFree(r->check));
+  PetscCall(PetscMemzero(r, sizeof(*r)));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ShipTransitLaneHalfWidth(BogazGeometry geom, PetscReal x, PetscReal y, PetscReal *half)
+{
+  PetscReal s, W;
+
+  PetscFunctionBegin;
+  PetscCall(BogazGeometryChainage(geom, x, y, &s, NULL));
+  PetscCall(BogazGeometryWidth(geom, s, &W));
+  *half = W / 8;
+  PetscFunctionReturn(0);
+}
+
+/* Crossing of the step a->b with the polyline of a line; returns 1 and the parameter w on the
+   step and the distance along the line. */
+static int CrossLine(const BogazLine *ln, const PetscReal a[2], const PetscReal b[2], PetscReal *w, PetscReal *along)
+{
+  PetscReal acc = 0;
+  for (PetscInt i = 0; i + 1 < ln->n; i++) {
+    const PetscReal *c = &ln->xy[2 * i], *d = &ln->xy[2 * i + 2];
+    PetscReal        rx = b[0] - a[0], ry = b[1] - a[1], sx = d[0] - c[0], sy = d[1] - c[1], den = rx * sy - ry * sx, t, u, l = PetscSqrtReal(sx * sx + sy * sy);
+    if (PetscAbsReal(den) > 1e-12) {
+      t = ((c[0] - a[0]) * sy - (c[1] - a[1]) * sx) / den;
+      u = ((c[0] - a[0]) * ry - (c[1] - a[1]) * rx) / den;
+      if (t >= 0 && t < 1 && u >= 0 && u <= 1) {
+        *w     = t;
+        *along = acc + u * l;
+        return 1;
+      }
+    }
+    acc += l;
+  }
+  return 0;
+}
+
+PetscErrorCode ShipTransitRun(Ship ship, ShipAutopilot ap, BogazCurrent cur, ShipRoute route, BogazGeometry geom, const ShipTransitSpec *spec,
+                              ShipTransitResult *res)
+{
+  ShipState        st;
+  PetscReal        len, s0, s1, p[2], h, U, n, s, e, t_out, prev[2], prev_off, cmd = 0, stw, sog;
+  PetscInt         cap = 1024, seg = -1, nst = 0, nck = 0;
+  const BogazLine *stations = NULL, *checks = NULL;
+  const PetscReal  dtc = 1.0; /* control interval, s */
+  PetscBool        outside;
+
+  PetscFunctionBegin;
+  PetscCall(PetscMemzero(res, sizeof(*res)));
+  PetscCall(ShipRouteGetLength(route, &len));
+  s0 = PetscMax(0.0, spec->s_start);
+  s1 = spec->s_end < 0 ? len : PetscMin(len, spec->s_end);
+  PetscCheck(s1 > s0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "transit range [%g, %g] m along the route is empty", (double)s0, (double)s1);
+  {
+    /* the route may reach beyond the water at the open ends: start and end where it is in the
+       water (and 100 m inside), so that leaving through an open boundary is not a ramming */
+    PetscReal uv[2], q[2], sw0 = -1, sw1 = -1;
+    PetscInt  hint = -1;
+    for (PetscReal ss = 0; ss <= len; ss += 25) {
+      ShipRoutePoint(route, ss, q, NULL);
+      if (!BogazCurrentSample(cur, 0, q[0], q[1], &hint, uv, NULL)) {
+        if (sw0 < 0) sw0 = ss;
+        sw1 = ss;
+      }
+    }
+    PetscCheck(sw0 >= 0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "the route lies entirely outside the water of the current field");
+    s0 = PetscMax(s0, sw0 + 100);
+    s1 = PetscMin(s1, sw1 - 100);
+    PetscCheck(s1 > s0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "transit range along the route is empty in the water");
+  }
+  ShipRoutePoint(route, s0, p, &h);
+  p[0] += spec->offset * PetscCosReal(h);
+  p[1] -= spec->offset * PetscSinReal(h);
+  U = spec->speed > 0 ? spec->speed : (spec->northbound ? 12 : 8) * KNOT;
+  PetscCall(ShipPropellerForSpeed(ship, U, &n));
+  PetscCall(ShipStateInit(ship, cur, 0, p[0], p[1], h, U, &st));
+  res->n             = n;
+  res->min_clearance = PETSC_MAX_REAL;
+  res->lane_excess   = -PETSC_MAX_REAL;
+  if (geom) {
+    PetscCall(BogazGeometryGetStations(geom, &nst, &stations));
+    PetscCall(BogazGeometryGetCheckLines(geom, &nck, &checks));
+  }
+  res->nstation = nst;
+  res->ncheck   = nck;
+  PetscCall(PetscCalloc1(nst + 1, &res->station));
+  PetscCall(PetscCalloc1(nck + 1, &res->check));
+  for (PetscInt i = 0; i < nst; i++) res->station[i].index = stations[i].index;
+  for (PetscInt i = 0; i < nck; i++) res->check[i].index = checks[i].index;
+  PetscCall(PetscMalloc1(NCOL * cap, &res->track));
+
+  ShipRouteProject(route, st.x, st.y, &seg, &s, &e);
+  prev[0] = st.x, prev[1] = st.y, prev_off = e;
+  t_out   = 0;
+  for (;;) {
+    ShipEvent ev;
+    PetscReal clear, half = PETSC_MAX_REAL;
+    PetscCall(ShipCheckContact(ship, cur, &st, &ev, &clear));
+    ShipRouteProject(route, st.x, st.y, &seg, &s, &e);
+    if (clear < res->min_clearance) {
+      res->min_clearance   = clear;
+      res->min_clearance_x = st.x;
+      res->min_clearance_y = st.y;
+      res->min_clearance_t = st.t;
+    }
+    res->max_offset = PetscMax(res->max_offset, PetscAbsReal(e));
+    if (geom) {
+      PetscCall(ShipTransitLaneHalfWidth(geom, st.x, st.y, &half));
+      if (PetscAbsReal(e) - half > res->lane_excess) {
+        res->lane_excess   = PetscAbsReal(e) - half;
+        res->lane_excess_s = s;
+      }
+    }
+    /* crossings of the step just made */
+    if (st.t > 0) {
+      PetscReal a[2] = {prev[0], prev[1]}, b[2] = {st.x, st.y}, w, along;
+      for (PetscInt i = 0; i < nst + nck; i++) {
+        ShipCrossing    *c  = i < nst ? &res->station[i] : &res->check[i - nst];
+        const BogazLine *ln = i < nst ? &stations[i] : &checks[i - nst];
+        if (c->crossed) continue;
+        if (CrossLine(ln, a, b, &w, &along)) {
+          c->crossed = PETSC_TRUE;
+          c->t       = st.t - dtc * (1 - w);
+          c->x       = a[0] + w * (b[0] - a[0]);
+          c->y       = a[1] + w * (b[1] - a[1]);
+          c->along   = along;
+          c->offset  = prev_off + w * (e - prev_off);
+        }
+      }
+    }
+    prev[0] = st.x, prev[1] = st.y, prev_off = e;
+    if (st.t >= t_out - 1e-9 || ev.type != SHIP_EVENT_NONE) {
+      PetscReal *q;
+      if (res->ntrack == cap) {
+        PetscReal *t;
+        PetscCall(PetscMalloc1(2 * NCOL * cap, &t));
+        PetscCall(PetscArraycpy(t, res->track, NCOL * cap));
+        PetscCall(PetscFree(res->track));
+        res->track = t;
+        cap *= 2;
+      }
+      PetscCall(ShipStateSpeeds(ship, cur, &st, &stw, &sog));
+      q = &res->track[NCOL * res->ntrack++];
+      q[0] = st.t, q[1] = st.x, q[2] = st.y, q[3] = st.psi, q[4] = stw, q[5] = sog, q[6] = st.delta, q[7] = e, q[8] = cmd;
+      t_out += spec->dt_out;
+    }
+    if (ev.type != SHIP_EVENT_NONE) {
+      res->event = ev;
+      break;
+    }
+    if (s >= s1 - 1) {
+      res->completed = PETSC_TRUE;
+      break;
+    }
+    if (st.t >= spec->tmax) break;
+    PetscCall(ShipAutopilotCommand(ap, cur, n, &st, &cmd));
+    PetscCall(ShipAdvance(ship, cur, n, cmd, st.t + dtc, &st, &outside));
+    if (outside) {
+      /* the midship point left the water within the step: ramming at the last position */
+      res->event.type    = SHIP_EVENT_RAMMING;
+      res->event.t       = st.t;
+      res->event.x       = st.x;
+      res->event.y       = st.y;
+      res->event.point   = 1;
+      res->event.wall_m  = 0;
+      res->event.depth_m = 0;
+      break;
+    }
+  }
+  res->duration = st.t;
+  PetscCall(ShipAutopilotGetStats(ap, &res->stats));
+  PetscFunctionReturn(0);
+}

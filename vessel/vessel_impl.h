@@ -1,0 +1,129 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Private definitions shared by the files of the vessel module: the MMG kernel and object internals. */
+#ifndef BOGAZ_VESSEL_IMPL_H
+#define BOGAZ_VESSEL_IMPL_H
+
+#include "bogaz_vessel.h"
+
+#define SHIP_RHO 1025.0 /* sea water, kg/m^3 */
+#define SHIP_G   9.80665
+
+/* Dimensional constants of one ship, precomputed at ShipSetUp for the force kernel. */
+typedef struct {
+  ShipParticulars  p;
+  ShipCoefficients c;
+  PetscReal        rho;
+  PetscReal        m, mx, my, Jz, IzG; /* kg, kg m^2 */
+  PetscReal        eta;                /* D_P / H_R */
+  /* mass matrix of (u_dot, v_dot, r_dot): a11 u_dot = ..., [a22 a23; a32 a33] [v_dot r_dot] = ... */
+  PetscReal        a11, a22, a23, a32, a33, det;
+  PetscInt         npoints;            /* current sampling points, 1 or 3 */
+} ShipModel;
+
+/* Diagnostic detail of one force evaluation (tests of the documented pitfalls). */
+typedef struct {
+  PetscReal XH, YH, NH, XP, XR, YR, NR;
+  PetscReal wP, KT, JP, betaP, betaR, gammaR, uR, vR, alphaR, FN;
+} ShipForceDetail;
+
+/* Hull, propeller and rudder forces (N, N, N m about midship) of the MMG standard method for
+   velocities relative to the water ur, vr (midship), rr, rudder delta and propeller n (rps).
+   Pure; detail may be NULL. */
+void ShipForces_Kernel(const ShipModel *M, PetscReal ur, PetscReal vr, PetscReal rr, PetscReal delta, PetscReal n,
+                       PetscReal F[3], ShipForceDetail *detail);
+/* Wake fraction 1 - w_P for the inflow angle beta_P (Yasukawa & Yoshimura 2015, eq. 16). Pure. */
+PetscReal ShipWakeFactor_Kernel(const ShipCoefficients *c, PetscReal betaP);
+/* Flow-straightening coefficient gamma_R for beta_R. Pure. */
+PetscReal ShipGammaR_Kernel(const ShipCoefficients *c, PetscReal betaR);
+
+/* Current seen by the hull: body-frame (u_c, v_c, r_c) and its body-frame time derivative
+   (u_c_dot, v_c_dot) along the path. */
+typedef struct {
+  PetscReal uc, vc, rc, ucd, vcd;
+  int       outside;
+} ShipCurrentSample;
+
+/* Time derivative of the state y = (x, y, psi, u, v, r) with rudder delta and propeller n in
+   the current cs. Pure. */
+void ShipRHS_Kernel(const ShipModel *M, const PetscReal y[6], PetscReal delta, PetscReal n, const ShipCurrentSample *cs,
+                    PetscReal ydot[6]);
+
+/* Sample the current for the hull at state y (bow/midship/stern as M->npoints says). Pure. */
+void ShipSampleCurrent_Private(const ShipModel *M, BogazCurrent cur, PetscReal t, const PetscReal y[6], PetscInt hint[3],
+                               ShipCurrentSample *cs);
+
+struct _p_Ship {
+  MPI_Comm           comm;
+  char               preset[64];
+  char               hull[64];
+  ShipParticulars    p;
+  PetscBool          have_p;
+  PetscReal          loa_request;  /* > 0 when particulars come from ShipSetLOA */
+  PetscBool          force;
+  PetscReal          rudder_rate_override; /* rad/s, 0 = none */
+  ShipIntegratorType integrator;
+  PetscReal          dt, rtol;     /* dt = 0: automatic */
+  PetscInt           npoints;
+  PetscBool          setup;
+  ShipModel          model;
+  PetscReal          dt_used;
+  PetscReal          kturn;        /* non-dimensional turning gain K' at 10 deg, 0 until computed */
+  PetscInt64         nrhs;
+};
+
+/* Scenario or uniform current internals. */
+struct _p_BogazCurrent {
+  MPI_Comm      comm;
+  PetscInt      kind; /* 0 uniform, 1 steady, 2 transient */
+  PetscReal     uniform[2];
+  char          name[64];
+  BogazMesh     mesh;
+  BogazLocator  loc;
+  PetscInt      nv, ne, nt, nlev;
+  PetscReal    *time;            /* nlev */
+  PetscReal   **u, **v, **ue, **ve; /* per level: node (nv) and edge (ne) values */
+  const PetscReal *depth;
+  const PetscReal *xy;
+  const PetscInt  *tri, *tedge;
+};
+
+struct _p_ShipRoute {
+  PetscInt   n;
+  PetscReal *xy, *cum;
+};
+
+typedef struct {
+  PetscErrorCode (*setup)(ShipAutopilot);
+  PetscErrorCode (*command)(ShipAutopilot, BogazCurrent, PetscReal, const ShipState *, PetscReal *);
+  PetscErrorCode (*destroy)(ShipAutopilot);
+} ShipAutopilotOps;
+
+struct _p_ShipAutopilot {
+  Ship               ship;
+  char               type[64];
+  ShipAutopilotOps   ops;
+  void              *data;
+  ShipRoute          route;
+  PetscReal          epsilon, tau, lookahead;
+  PetscInt           newton_max_it;
+  ShipAutopilotStats stats;
+  /* history of the current sampled at midship, for the perception delay */
+  PetscInt           nhist, hcap, hstart;
+  PetscReal         *hist; /* 3 per entry: t, ue, vn */
+  PetscInt           seg;  /* route segment hint */
+};
+
+/* Perceived current at time t: the midship current sampled at t - tau (from the history). */
+PetscErrorCode ShipAutopilotPerceivedCurrent_Private(ShipAutopilot ap, BogazCurrent cur, const ShipState *st, PetscReal uv[2]);
+PetscErrorCode ShipAutopilotCreate_Study(ShipAutopilot ap);
+PetscErrorCode ShipAutopilotCreate_LOSPID(ShipAutopilot ap);
+
+/* Wrap an angle to (-pi, pi]. */
+static inline PetscReal ShipWrapAngle(PetscReal a)
+{
+  while (a > PETSC_PI) a -= 2 * PETSC_PI;
+  while (a <= -PETSC_PI) a += 2 * PETSC_PI;
+  return a;
+}
+
+#endif
