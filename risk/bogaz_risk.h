@@ -58,6 +58,8 @@ typedef struct {
   PetscReal check_interval_s;    /* mean time between position checks (IWRAP category II grounding) */
 } RiskTraffic;
 
+/* Causation factors: head-on and overtaking collisions, crossing/bend collisions (kept for the
+   traffic file; bend collisions are not modelled), powered grounding (categories I and II). */
 enum { RISK_CAUSE_HEAD_ON = 0, RISK_CAUSE_OVERTAKING = 1, RISK_CAUSE_BEND = 2, RISK_CAUSE_GROUNDING = 3 };
 
 /* Read and validate a traffic file: every error names the file and the member. Not collective. */
@@ -174,7 +176,8 @@ typedef struct {
   PetscReal p_ground[2];          /* probability per transit of grounding in the region */
   PetscReal p_overlap;            /* mean over checklines of P(hulls overlap | an encounter) */
   PetscReal head_on_candidates, overtaking_candidates[2];
-  PetscReal accidents[4];         /* expected per year: head-on, overtaking, bend (cat. II), grounding (cat. I) */
+  PetscReal accidents[4];         /* expected per year: head-on, overtaking, failure to turn at a bend (grounding
+                                     cat. II), powered grounding (cat. I) */
   PetscReal xi_ci[2], lambda_ci[2][2], accidents_ci[4][2]; /* 95 % intervals (Monte Carlo; NAN otherwise) */
 } RiskRegionResult;
 
@@ -214,6 +217,24 @@ PetscErrorCode RiskStudyGetRunCount(RiskStudy study, PetscInt64 *runs);
 /* Study progress: called after each region of each direction (done of total), on every rank. */
 typedef PetscErrorCode (*RiskMonitorFn)(void *ctx, PetscInt done, PetscInt total);
 PetscErrorCode RiskStudySetMonitor(RiskStudy study, RiskMonitorFn fn, void *ctx);
+
+/* ------------------------------------------------------------------------------------- */
+/* A real strait: geometry, a current scenario and the vessel module's ships               */
+/* ------------------------------------------------------------------------------------- */
+typedef struct _p_RiskStrait *RiskStrait;
+/* Regions, stations and checklines (wet part, depth across from the scenario's mesh, lane
+   crossings) from a strait folder, the current of the scenario with the given delta eta (m),
+   bends for failure-to-turn grounding. Runs use the vessel module: the ship of the run's LOA
+   (options -ship_*), the autopilot with the pilot errors (-ap_*), the traffic's calm-water
+   speeds. Each region's run starts on its entrance station on the route's heading. */
+PetscErrorCode RiskStraitCreate(MPI_Comm comm, const char geometry[], const char scenario[], PetscReal delta_eta,
+                                const RiskTraffic *traffic, RiskStrait *strait);
+PetscErrorCode RiskStraitSetAutopilot(RiskStrait strait, const char type[]);
+/* Give the study the strait's regions, bends and runner. */
+PetscErrorCode RiskStraitSetUpStudy(RiskStrait strait, RiskStudy study);
+/* The strait's geometry (borrowed). */
+PetscErrorCode RiskStraitGetGeometry(RiskStrait strait, BogazGeometry *geom);
+PetscErrorCode RiskStraitDestroy(RiskStrait *strait);
 
 #if defined(__cplusplus)
 }

@@ -216,7 +216,8 @@ PetscReal RiskDensityOverlap(RiskDensity N, RiskDensity S, PetscReal d)
   for (PetscInt i = 0; i < N->n; i++) {
     PetscReal a = N->x0 + i * N->h, b = a + N->h;
     if (N->m[i] == 0) continue;
-    p += N->m[i] / N->h * (C2At(S, b + d) - C2At(S, a + d) - C2At(S, b - d) + C2At(S, a - d));
+    /* the inner integral is of C_S(x+d) - C_S(x-d) >= 0: a negative value is round-off */
+    p += N->m[i] / N->h * PetscMax(0.0, C2At(S, b + d) - C2At(S, a + d) - C2At(S, b - d) + C2At(S, a - d));
   }
   return p;
 }

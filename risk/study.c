@@ -469,7 +469,8 @@ static void Accidents(RiskStudy S, PetscInt r, PetscReal *sogmean, RiskRegionRes
     for (PetscInt b = 0; b < S->nbend; b++) {
       PetscReal a = sogmean[dir] * T->check_interval_s; /* distance between position checks */
       if (S->bend_region[b] != r || !(a > 0)) continue;
-      bend += T->causation[RISK_CAUSE_BEND] * Q[dir] * exp(-S->bend_dist[dir][b] / a);
+      /* IWRAP category II: failure to turn, with the powered-grounding causation factor */
+      bend += T->causation[RISK_CAUSE_GROUNDING] * Q[dir] * exp(-S->bend_dist[dir][b] / a);
     }
   }
   res->accidents[RISK_CAUSE_HEAD_ON]    = T->causation[RISK_CAUSE_HEAD_ON] * res->head_on_candidates;

@@ -14,3 +14,9 @@ if mpiexec.found()
   test('study_ranks', find_program('ranks.sh'), args : [test_study_exe], suite : ['risk', 'mpi'], timeout : 300,
     is_parallel : false)
 endif
+
+if python3.found()
+  test('traffic_risk_cli', python3,
+    args : [files('test_traffic_risk_cli.py'), traffic_risk, write_scenario, meson.project_source_root() / 'data'],
+    suite : ['risk', 'cli'], timeout : 600)
+endif

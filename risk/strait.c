@@ -1,0 +1,349 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The risk study's view of a real strait: regions and lines from the geometry, runs by the vessel module's ship and autopilot. */
+#include "bogaz_risk.h"
+#include "bogaz_vessel.h"
+
+#include <math.h>
+#include <string.h>
+
+#define KNOT      (1852.0 / 3600.0)
+#define MAXSHIPS  64
+#define NDEPTH    64
+
+struct _p_RiskStrait {
+  MPI_Comm        comm;
+  BogazGeometry   geom;
+  BogazCurrent    cur;
+  ShipRoute       route[2];
+  const BogazLine *bl_station, *bl_check;
+  PetscInt        nstation, ncheck, nregion;
+  PetscInt       *check_of; /* check_of[r*MAXLINE_R + k]: geometry index of region r's k-th checkline */
+  PetscInt       *ncheck_r;
+  RiskRegion     *region;
+  RiskLine       *station;
+  PetscInt        nbend, *bend_region;
+  PetscReal      *bend_dist[2];
+  PetscReal       speed[2]; /* calm-water speeds, m/s */
+  PetscInt        nship;
+  PetscReal       ship_loa[MAXSHIPS];
+  Ship            ship[MAXSHIPS];
+  char            autopilot[64];
+};
+
+#define MAXLINE_R 64
+
+/* A line's polyline length and the point at distance `along` from its first vertex. */
+static PetscReal LineLength(const BogazLine *L)
+{
+  PetscReal len = 0;
+  for (PetscInt i = 0; i + 1 < L->n; i++) len += PetscSqrtReal(PetscSqr(L->xy[2 * i + 2] - L->xy[2 * i]) + PetscSqr(L->xy[2 * i + 3] - L->xy[2 * i + 1]));
+  return len;
+}
+
+static void LinePoint(const BogazLine *L, PetscReal along, PetscReal p[2])
+{
+  PetscReal acc = 0;
+  for (PetscInt i = 0; i + 1 < L->n; i++) {
+    PetscReal l = PetscSqrtReal(PetscSqr(L->xy[2 * i + 2] - L->xy[2 * i]) + PetscSqr(L->xy[2 * i + 3] - L->xy[2 * i + 1]));
+    if (along <= acc + l || i + 2 == L->n) {
+      PetscReal t = l > 0 ? (along - acc) / l : 0;
+      p[0]        = L->xy[2 * i] + t * (L->xy[2 * i + 2] - L->xy[2 * i]);
+      p[1]        = L->xy[2 * i + 1] + t * (L->xy[2 * i + 3] - L->xy[2 * i + 1]);
+      return;
+    }
+    acc += l;
+  }
+  p[0] = L->xy[0];
+  p[1] = L->xy[1];
+}
+
+/* Position along line L where the polyline R crosses it (NAN if it does not). */
+static PetscReal CrossingAlong(const BogazLine *L, const BogazLine *R)
+{
+  PetscReal acc = 0;
+  for (PetscInt i = 0; i + 1 < L->n; i++) {
+    const PetscReal *c = &L->xy[2 * i], *d = &L->xy[2 * i + 2];
+    PetscReal        sx = d[0] - c[0], sy = d[1] - c[1], l = PetscSqrtReal(sx * sx + sy * sy);
+    for (PetscInt j = 0; j + 1 < R->n; j++) {
+      const PetscReal *a = &R->xy[2 * j], *b = &R->xy[2 * j + 2];
+      PetscReal        rx = b[0] - a[0], ry = b[1] - a[1], den = rx * sy - ry * sx, t, u;
+      if (PetscAbsReal(den) < 1e-12) continue;
+      t = ((c[0] - a[0]) * sy - (c[1] - a[1]) * sx) / den;
+      u = ((c[0] - a[0]) * ry - (c[1] - a[1]) * rx) / den;
+      if (t >= 0 && t <= 1 && u >= 0 && u <= 1) return acc + u * l;
+    }
+    acc += l;
+  }
+  return NAN;
+}
+
+/* A risk line from a geometry line: the wet part (sampled every 2 m against the current's mesh),
+   depths across it, the lanes' crossings. */
+static PetscErrorCode MakeLine(RiskStrait R, const BogazLine *L, RiskLine *out)
+{
+  PetscReal len = LineLength(L), lo = NAN, hi = NAN, uv[2];
+  PetscInt  hint = -1;
+  const BogazLine *nb, *sb;
+
+  PetscFunctionBegin;
+  PetscCall(PetscMemzero(out, sizeof(*out)));
+  out->length   = len;
+  out->chainage = L->chainage;
+  for (PetscReal a = 0; a <= len; a += 2) {
+    PetscReal p[2];
+    LinePoint(L, a, p);
+    if (!BogazCurrentSample(R->cur, 0, p[0], p[1], &hint, uv, NULL)) {
+      if (!(lo == lo)) lo = a;
+      hi = a;
+    }
+  }
+  PetscCheck(lo == lo && hi > lo, R->comm, PETSC_ERR_ARG_WRONG, "line '%s' does not cross the water of the scenario's mesh", L->name);
+  out->wet_lo = lo;
+  out->wet_hi = hi;
+  out->ndepth = NDEPTH;
+  PetscCall(PetscMalloc1(NDEPTH, &out->depth));
+  for (PetscInt k = 0; k < NDEPTH; k++) {
+    PetscReal p[2], d;
+    LinePoint(L, lo + (hi - lo) * k / (NDEPTH - 1), p);
+    d             = BogazCurrentDepth(R->cur, p[0], p[1], &hint);
+    out->depth[k] = d > 0 ? PetscMin(d, 1e4) : 0; /* a mesh without depth: no depth limit */
+  }
+  PetscCall(BogazGeometryGetRoute(R->geom, "northbound", &nb));
+  PetscCall(BogazGeometryGetRoute(R->geom, "southbound", &sb));
+  out->lane[RISK_NORTH] = CrossingAlong(L, nb);
+  out->lane[RISK_SOUTH] = CrossingAlong(L, sb);
+  if (!(out->lane[RISK_NORTH] == out->lane[RISK_NORTH])) out->lane[RISK_NORTH] = lo + 0.75 * (hi - lo);
+  if (!(out->lane[RISK_SOUTH] == out->lane[RISK_SOUTH])) out->lane[RISK_SOUTH] = lo + 0.25 * (hi - lo);
+  PetscFunctionReturn(0);
+}
+
+/* Distance along a course from p to the shore (m), by 10 m steps through the mesh. */
+static PetscReal RayToShore(RiskStrait R, const PetscReal p[2], PetscReal heading)
+{
+  PetscReal uv[2];
+  PetscInt  hint = -1;
+  for (PetscReal d = 0; d < 20000; d += 10) {
+    PetscReal x = p[0] + d * PetscSinReal(heading), y = p[1] + d * PetscCosReal(heading);
+    if (BogazCurrentSample(R->cur, 0, x, y, &hint, uv, NULL)) return d;
+  }
+  return 20000;
+}
+
+static PetscErrorCode GetShip(RiskStrait R, PetscReal loa, Ship *ship)
+{
+  PetscFunctionBegin;
+  for (PetscInt i = 0; i < R->nship; i++)
+    if (R->ship_loa[i] == loa) {
+      *ship = R->ship[i];
+      PetscFunctionReturn(0);
+    }
+  PetscCheck(R->nship < MAXSHIPS, R->comm, PETSC_ERR_ARG_OUTOFRANGE, "more than %d ship lengths in one study", MAXSHIPS);
+  PetscCall(ShipCreate(PETSC_COMM_SELF, &R->ship[R->nship]));
+  PetscCall(ShipSetLOA(R->ship[R->nship], loa));
+  PetscCall(ShipSetFromOptions(R->ship[R->nship]));
+  PetscCall(ShipSetUp(R->ship[R->nship]));
+  R->ship_loa[R->nship] = loa;
+  *ship                 = R->ship[R->nship++];
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Hull(void *ctx, PetscReal loa, PetscReal *B, PetscReal *T)
+{
+  ShipParticulars p;
+
+  PetscFunctionBegin;
+  (void)ctx;
+  PetscCall(ShipParticularsFromLOA(loa, &p));
+  *B = p.B;
+  *T = p.d;
+  PetscFunctionReturn(0);
+}
+
+/* One region's run with the vessel module: start on the entrance station at x_in, sail the
+   direction's route with the autopilot and the pilot errors to just past the exit station. */
+static PetscErrorCode Run(void *ctx, PetscInt dir, PetscInt r, PetscReal loa, PetscReal x_in, PetscReal heading, PetscReal sog, PetscReal eps, PetscReal tau, RiskRun *run)
+{
+  RiskStrait        R = (RiskStrait)ctx;
+  Ship              ship = NULL;
+  ShipAutopilot     ap;
+  ShipTransitSpec   spec;
+  ShipTransitResult res;
+  const BogazLine  *in = &R->bl_station[dir == RISK_NORTH ? r : r + 1], *out = &R->bl_station[dir == RISK_NORTH ? r + 1 : r];
+  PetscReal         p[2], s0, off, s1, q[2], dummy;
+  PetscInt          seg = -1, nl = 0, nc = R->ncheck_r[r];
+
+  PetscFunctionBegin;
+  (void)heading; /* the transit starts on the route's heading at the calm-water speed */
+  (void)sog;
+  PetscCall(GetShip(R, loa, &ship));
+  PetscCall(ShipAutopilotCreate(ship, &ap));
+  if (R->autopilot[0]) PetscCall(ShipAutopilotSetType(ap, R->autopilot));
+  PetscCall(ShipAutopilotSetPilotErrors(ap, eps, tau));
+  PetscCall(ShipAutopilotSetRoute(ap, R->route[dir]));
+  PetscCall(ShipAutopilotSetUp(ap));
+  LinePoint(in, x_in, p);
+  ShipRouteProject(R->route[dir], p[0], p[1], &seg, &s0, &off);
+  seg = -1;
+  LinePoint(out, 0.5 * (LineLength(out)), q); /* the exit station's middle, unless the lane crosses it */
+  {
+    const BogazLine *rl;
+    PetscReal        a;
+    PetscCall(BogazGeometryGetRoute(R->geom, dir == RISK_NORTH ? "northbound" : "southbound", &rl));
+    a = CrossingAlong(out, rl);
+    if (a == a) LinePoint(out, a, q);
+  }
+  ShipRouteProject(R->route[dir], q[0], q[1], &seg, &s1, &dummy);
+  PetscCall(ShipTransitSpecDefault(&spec));
+  spec.northbound = (PetscBool)(dir == RISK_NORTH);
+  spec.offset     = off;
+  spec.s_start    = s0;
+  spec.s_end      = s1 + 150; /* past the exit station, so that its crossing is recorded */
+  spec.speed      = R->speed[dir];
+  spec.dt_out     = 10;
+  PetscCall(ShipTransitRun(ship, ap, R->cur, R->route[dir], R->geom, &spec, &res));
+  for (PetscInt k = 0; k < nc; k++) {
+    PetscInt gi = R->check_of[r * MAXLINE_R + (dir == RISK_NORTH ? k : nc - 1 - k)];
+    run->x[nl++] = res.check[gi].crossed ? res.check[gi].along : NAN;
+  }
+  {
+    PetscInt si = dir == RISK_NORTH ? r + 1 : r;
+    run->x[nl++] = res.station[si].crossed ? res.station[si].along : NAN;
+  }
+  run->nline   = nl;
+  run->contact = (PetscBool)(res.event.type != SHIP_EVENT_NONE || !(run->x[nl - 1] == run->x[nl - 1]));
+  run->contact_line = -1;
+  for (PetscInt k = 0; k < nl; k++)
+    if (!(run->x[k] == run->x[k])) {
+      run->contact_line = k;
+      /* a line missed before the contact: nothing after it counts */
+      for (PetscInt k2 = k; k2 < nl; k2++) run->x[k2] = NAN;
+      run->contact = PETSC_TRUE;
+      break;
+    }
+  if (res.ntrack > 0) {
+    PetscReal sum = 0;
+    for (PetscInt i = 0; i < res.ntrack; i++) sum += res.track[9 * i + 5];
+    run->exit_heading = res.track[9 * (res.ntrack - 1) + 3];
+    run->exit_sog     = res.track[9 * (res.ntrack - 1) + 5];
+    run->mean_sog     = sum / res.ntrack;
+  } else run->exit_heading = run->exit_sog = run->mean_sog = NAN;
+  PetscCall(ShipTransitResultReset(&res));
+  PetscCall(ShipAutopilotDestroy(&ap));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStraitCreate(MPI_Comm comm, const char geometry[], const char scenario[], PetscReal delta_eta, const RiskTraffic *traffic, RiskStrait *strait)
+{
+  RiskStrait       R;
+  const BogazLine *nb, *sb, *mp;
+  PetscInt         nmp;
+
+  PetscFunctionBegin;
+  PetscCall(PetscNew(&R));
+  R->comm = comm;
+  *strait = R;
+  PetscCall(BogazGeometryLoad(comm, geometry, &R->geom));
+  PetscCall(BogazCurrentCreateFromScenario(comm, scenario, delta_eta, &R->cur));
+  PetscCall(BogazGeometryGetRoute(R->geom, "northbound", &nb));
+  PetscCall(BogazGeometryGetRoute(R->geom, "southbound", &sb));
+  PetscCall(ShipRouteCreate(nb->n, nb->xy, &R->route[RISK_NORTH]));
+  PetscCall(ShipRouteCreate(sb->n, sb->xy, &R->route[RISK_SOUTH]));
+  PetscCall(BogazGeometryGetStations(R->geom, &R->nstation, &R->bl_station));
+  PetscCall(BogazGeometryGetCheckLines(R->geom, &R->ncheck, &R->bl_check));
+  R->nregion  = R->nstation - 1;
+  R->speed[0] = traffic->speed_kn[RISK_NORTH] * KNOT;
+  R->speed[1] = traffic->speed_kn[RISK_SOUTH] * KNOT;
+  PetscCall(PetscCalloc2(R->nregion * MAXLINE_R, &R->check_of, R->nregion, &R->ncheck_r));
+  /* checklines by region, south to north (the file lists them so; sort by index to be sure) */
+  for (PetscInt c = 0; c < R->ncheck; c++) {
+    PetscInt r = R->bl_check[c].region, k;
+    PetscCheck(R->ncheck_r[r] < MAXLINE_R - 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "region %" PetscInt_FMT " has too many checklines", r);
+    for (k = R->ncheck_r[r]; k > 0 && R->bl_check[R->check_of[r * MAXLINE_R + k - 1]].index > R->bl_check[c].index; k--) R->check_of[r * MAXLINE_R + k] = R->check_of[r * MAXLINE_R + k - 1];
+    R->check_of[r * MAXLINE_R + k] = c;
+    R->ncheck_r[r]++;
+  }
+  PetscCall(PetscCalloc1(R->nregion, &R->region));
+  PetscCall(PetscCalloc1(R->nstation, &R->station));
+  {
+    PetscInt                   nreg;
+    const char *const         *names;
+    PetscCall(BogazGeometryGetRegions(R->geom, &nreg, NULL, &names));
+    for (PetscInt r = 0; r < R->nregion; r++) {
+      PetscCall(PetscStrncpy(R->region[r].name, names[r], sizeof(R->region[r].name)));
+      R->region[r].ncheck = R->ncheck_r[r];
+      PetscCall(PetscCalloc1(R->ncheck_r[r] + 1, &R->region[r].check));
+      for (PetscInt k = 0; k < R->ncheck_r[r]; k++) PetscCall(MakeLine(R, &R->bl_check[R->check_of[r * MAXLINE_R + k]], &R->region[r].check[k]));
+    }
+  }
+  for (PetscInt s = 0; s < R->nstation; s++) PetscCall(MakeLine(R, &R->bl_station[s], &R->station[s]));
+  for (PetscInt r = 0; r < R->nregion; r++) R->region[r].length = R->station[r + 1].chainage - R->station[r].chainage;
+  /* bends: the manoeuvre points, their region, and the distance to the shore straight ahead on
+     each direction's incoming course (failure to turn, IWRAP category II) */
+  PetscCall(BogazGeometryGetManoeuvrePoints(R->geom, &nmp, &mp));
+  R->nbend = nmp;
+  PetscCall(PetscMalloc3(nmp + 1, &R->bend_region, nmp + 1, &R->bend_dist[0], nmp + 1, &R->bend_dist[1]));
+  for (PetscInt b = 0; b < nmp; b++) {
+    PetscReal s, off;
+    PetscCall(BogazGeometryChainage(R->geom, mp[b].xy[0], mp[b].xy[1], &s, &off));
+    R->bend_region[b] = -1;
+    for (PetscInt r = 0; r < R->nregion; r++)
+      if (s >= R->station[r].chainage && s < R->station[r + 1].chainage) R->bend_region[b] = r;
+    for (int dir = 0; dir < 2; dir++) {
+      PetscInt  seg = -1;
+      PetscReal sr, e, p[2], h;
+      ShipRouteProject(R->route[dir], mp[b].xy[0], mp[b].xy[1], &seg, &sr, &e);
+      ShipRoutePoint(R->route[dir], PetscMax(0.0, sr - 300), p, &h); /* the incoming course */
+      ShipRoutePoint(R->route[dir], sr, p, NULL);
+      R->bend_dist[dir][b] = RayToShore(R, p, h);
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStraitSetAutopilot(RiskStrait R, const char type[])
+{
+  PetscFunctionBegin;
+  PetscCall(PetscStrncpy(R->autopilot, type ? type : "", sizeof(R->autopilot)));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStraitSetUpStudy(RiskStrait R, RiskStudy study)
+{
+  PetscFunctionBegin;
+  PetscCall(RiskStudySetRegions(study, R->nregion, R->region, R->station));
+  PetscCall(RiskStudySetBends(study, R->nbend, R->bend_region, R->bend_dist[0], R->bend_dist[1]));
+  PetscCall(RiskStudySetRunner(study, Run, Hull, R));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStraitGetGeometry(RiskStrait R, BogazGeometry *geom)
+{
+  PetscFunctionBegin;
+  *geom = R->geom;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStraitDestroy(RiskStrait *strait)
+{
+  RiskStrait R;
+
+  PetscFunctionBegin;
+  if (!strait || !*strait) PetscFunctionReturn(0);
+  R = *strait;
+  for (PetscInt i = 0; i < R->nship; i++) PetscCall(ShipDestroy(&R->ship[i]));
+  for (PetscInt r = 0; R->region && r < R->nregion; r++) {
+    for (PetscInt k = 0; k < R->region[r].ncheck; k++) PetscCall(PetscFree(R->region[r].check[k].depth));
+    PetscCall(PetscFree(R->region[r].check));
+  }
+  for (PetscInt s = 0; R->station && s < R->nstation; s++) PetscCall(PetscFree(R->station[s].depth));
+  PetscCall(PetscFree(R->region));
+  PetscCall(PetscFree(R->station));
+  PetscCall(PetscFree2(R->check_of, R->ncheck_r));
+  PetscCall(PetscFree3(R->bend_region, R->bend_dist[0], R->bend_dist[1]));
+  PetscCall(ShipRouteDestroy(&R->route[0]));
+  PetscCall(ShipRouteDestroy(&R->route[1]));
+  PetscCall(BogazCurrentDestroy(&R->cur));
+  PetscCall(BogazGeometryDestroy(&R->geom));
+  PetscCall(PetscFree(*strait));
+  PetscFunctionReturn(0);
+}

@@ -1,0 +1,548 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* traffic-risk: regional collision and ramming/grounding risk of the strait's traffic under one current scenario. */
+#include "bogaz_mesh.h"
+#include "bogaz_risk.h"
+
+#include <errno.h>
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#ifndef BOGAZ_DATADIR
+#define BOGAZ_DATADIR "data"
+#endif
+
+static const struct option longopts[] = {
+  {"scenario", required_argument, NULL, 's'},
+  {"delta-eta", required_argument, NULL, 'd'},
+  {"traffic", required_argument, NULL, 't'},
+  {"geometry", required_argument, NULL, 'g'},
+  {"method", required_argument, NULL, 'm'},
+  {"shape", required_argument, NULL, 'f'},
+  {"bins", required_argument, NULL, 'b'},
+  {"samples", required_argument, NULL, 'n'},
+  {"seed", required_argument, NULL, 'r'},
+  {"transits", required_argument, NULL, 'q'},
+  {"autopilot", required_argument, NULL, 'a'},
+  {"out", required_argument, NULL, 'o'},
+  {"json", no_argument, NULL, 'j'},
+  {"help", no_argument, NULL, 'h'},
+  {NULL, 0, NULL, 0},
+};
+
+static void Usage(FILE *fp)
+{
+  fprintf(fp, "Usage: traffic-risk [OPTIONS] [PETSc options]\n"
+              "Regional collision and ramming/grounding risk of the strait's traffic under one current scenario.\n\n"
+              "  --scenario FILE    scenario file of swe-solve (default bosphorus-scenarios.h5)\n"
+              "  --delta-eta M      the scenario's sea-level difference, m (default 0.35)\n"
+              "  --traffic FILE     traffic description (default %s/bosphorus/traffic.json)\n"
+              "  --geometry DIR     strait folder (default %s/bosphorus)\n"
+              "  --method NAME      discrete (the reference study's propagation), montecarlo or lhs (default discrete)\n"
+              "  --shape NAME       shape function of the discrete method: constant, linear or gaussian (default linear)\n"
+              "  --bins L,X,E,T     bins of LOA, entrance position, epsilon, tau (default 6,5,5,3)\n"
+              "  --samples N        transits per direction for montecarlo/lhs (default 2000)\n"
+              "  --seed N           seed of montecarlo/lhs (default 20031994)\n"
+              "  --transits Q       transits per year, overriding the traffic file\n"
+              "  --autopilot NAME   los-pid (default) or study (the reference study's manoeuvre decider)\n"
+              "  --out FILE.h5      results (default risk.h5; .json, .csv and .geojson are written beside it)\n"
+              "  --json             print the JSON summary on stdout instead of the table\n"
+              "  --help             this text\n"
+              "PETSc options (single dash) pass through, e.g. -ship_hull kijima, -log_view.\n",
+          BOGAZ_DATADIR, BOGAZ_DATADIR);
+}
+
+typedef struct {
+  PetscBool tty;
+  double    t0;
+} Progress;
+
+static double Now(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static PetscErrorCode Monitor(void *ctx, PetscInt done, PetscInt total)
+{
+  Progress   *p = (Progress *)ctx;
+  PetscMPIInt rank;
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
+  if (p->tty && rank == 0) {
+    int w = 40, k = (int)(w * done / PetscMax(total, 1));
+    fprintf(stderr, "\r[%.*s%*s] %3d%% %6.1f s", k, "########################################", w - k, "", (int)(100 * done / PetscMax(total, 1)), Now() - p->t0);
+    if (done >= total) fprintf(stderr, "\n");
+    fflush(stderr);
+  }
+  PetscFunctionReturn(0);
+}
+
+/* ------------------------------------------------------------ outputs */
+
+static const char *cause_key[4] = {"head_on", "overtaking", "failure_to_turn", "powered_grounding"};
+
+static PetscErrorCode WriteText(const char path[], const char *kind, PetscErrorCode (*fn)(FILE *, void *), void *ctx)
+{
+  char  tmp[PETSC_MAX_PATH_LEN];
+  FILE *fp;
+  int   ok;
+
+  PetscFunctionBegin;
+  PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp-%d", path, (int)getpid()));
+  fp = fopen(tmp, "w");
+  PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot create %s: %s", tmp, strerror(errno));
+  PetscCall(fn(fp, ctx));
+  ok = !ferror(fp);
+  ok &= fclose(fp) == 0;
+  if (!ok || rename(tmp, path) != 0) {
+    unlink(tmp);
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot write the %s file %s", kind, path);
+  }
+  PetscFunctionReturn(0);
+}
+
+typedef struct {
+  PetscInt                nreg;
+  const RiskRegionResult *res;
+  const char *const      *names;
+  const char             *scenario, *method, *shape, *traffic, *autopilot;
+  PetscReal               deta, Q;
+  BogazGeometry           geom;
+  PetscInt64              runs;
+  double                  seconds;
+} Report;
+
+static void JsonNumber(FILE *fp, PetscReal x)
+{
+  if (x == x && x < PETSC_MAX_REAL && x > -PETSC_MAX_REAL) fprintf(fp, "%.6g", (double)x);
+  else fprintf(fp, "null");
+}
+
+static void JsonString(FILE *fp, const char *s)
+{
+  fputc('"', fp);
+  for (; *s; s++) {
+    if (*s == '"' || *s == '\\') fputc('\\', fp);
+    if ((unsigned char)*s < 0x20) fprintf(fp, "\\u%04x", *s);
+    else fputc(*s, fp);
+  }
+  fputc('"', fp);
+}
+
+static PetscErrorCode JsonWrite(FILE *fp, void *ctx)
+{
+  Report   *R = (Report *)ctx;
+  PetscReal tot[6] = {0, 0, 0, 0, 0, 0};
+
+  PetscFunctionBegin;
+  fprintf(fp, "{\n  \"format\": \"bogaz-risk-summary\", \"format_version\": 1,\n  \"scenario\": ");
+  JsonString(fp, R->scenario);
+  fprintf(fp, ", \"delta_eta_m\": %.6g, \"method\": \"%s\", \"shape\": \"%s\", \"autopilot\": ", (double)R->deta, R->method, R->shape);
+  JsonString(fp, R->autopilot);
+  fprintf(fp, ", \"traffic\": ");
+  JsonString(fp, R->traffic);
+  fprintf(fp, ", \"transits_per_year\": %.6g, \"runs\": %lld, \"seconds\": %.3f,\n  \"regions\": [\n", (double)R->Q, (long long)R->runs, R->seconds);
+  for (PetscInt r = 0; r < R->nreg; r++) {
+    const RiskRegionResult *x = &R->res[r];
+    fprintf(fp, "    {\"index\": %" PetscInt_FMT ", \"name\": ", r);
+    JsonString(fp, R->names[r]);
+    fprintf(fp, ", \"collision\": ");
+    JsonNumber(fp, x->xi);
+    fprintf(fp, ", \"collision_interval\": [");
+    JsonNumber(fp, x->xi_ci[0]);
+    fprintf(fp, ", ");
+    JsonNumber(fp, x->xi_ci[1]);
+    fprintf(fp, "], \"grounding\": ");
+    JsonNumber(fp, x->lambda[0] + x->lambda[1]);
+    fprintf(fp, ", \"grounding_north\": ");
+    JsonNumber(fp, x->lambda[0]);
+    fprintf(fp, ", \"grounding_south\": ");
+    JsonNumber(fp, x->lambda[1]);
+    fprintf(fp, ", \"grounding_interval\": [");
+    JsonNumber(fp, x->lambda_ci[0][0] + x->lambda_ci[1][0]);
+    fprintf(fp, ", ");
+    JsonNumber(fp, x->lambda_ci[0][1] + x->lambda_ci[1][1]);
+    fprintf(fp, "], \"p_ground_north\": ");
+    JsonNumber(fp, x->p_ground[0]);
+    fprintf(fp, ", \"p_ground_south\": ");
+    JsonNumber(fp, x->p_ground[1]);
+    fprintf(fp, ", \"p_overlap\": ");
+    JsonNumber(fp, x->p_overlap);
+    fprintf(fp, ", \"xi_over_lambda\": ");
+    JsonNumber(fp, (x->lambda[0] + x->lambda[1]) > 0 ? x->xi / (x->lambda[0] + x->lambda[1]) : NAN);
+    fprintf(fp, ",\n     \"accidents_per_year\": {");
+    for (int c = 0; c < 4; c++) {
+      fprintf(fp, "%s\"%s\": ", c ? ", " : "", cause_key[c]);
+      JsonNumber(fp, x->accidents[c]);
+      tot[c] += x->accidents[c];
+    }
+    fprintf(fp, "}, \"accidents_interval\": {");
+    for (int c = 0; c < 4; c++) {
+      fprintf(fp, "%s\"%s\": [", c ? ", " : "", cause_key[c]);
+      JsonNumber(fp, x->accidents_ci[c][0]);
+      fprintf(fp, ", ");
+      JsonNumber(fp, x->accidents_ci[c][1]);
+      fprintf(fp, "]");
+    }
+    fprintf(fp, "}}%s\n", r + 1 < R->nreg ? "," : "");
+    tot[4] += x->xi;
+    tot[5] += x->lambda[0] + x->lambda[1];
+  }
+  fprintf(fp, "  ],\n  \"totals\": {\"collision\": ");
+  JsonNumber(fp, tot[4]);
+  fprintf(fp, ", \"grounding\": ");
+  JsonNumber(fp, tot[5]);
+  fprintf(fp, ", \"accidents_per_year\": {");
+  for (int c = 0; c < 4; c++) {
+    fprintf(fp, "%s\"%s\": ", c ? ", " : "", cause_key[c]);
+    JsonNumber(fp, tot[c]);
+  }
+  fprintf(fp, "}}\n}\n");
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode CsvWrite(FILE *fp, void *ctx)
+{
+  Report *R = (Report *)ctx;
+
+  PetscFunctionBegin;
+  fprintf(fp, "index,name,collision_xi,collision_lo,collision_hi,grounding_lambda_north,grounding_lambda_south,p_ground_north,p_ground_south,p_overlap,head_on_per_year,overtaking_per_year,failure_to_turn_per_year,powered_grounding_per_year\n");
+  for (PetscInt r = 0; r < R->nreg; r++) {
+    const RiskRegionResult *x = &R->res[r];
+    fprintf(fp, "%" PetscInt_FMT ",\"%s\",%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", r, R->names[r], (double)x->xi, (double)x->xi_ci[0], (double)x->xi_ci[1], (double)x->lambda[0], (double)x->lambda[1], (double)x->p_ground[0], (double)x->p_ground[1], (double)x->p_overlap, (double)x->accidents[0], (double)x->accidents[1], (double)x->accidents[2], (double)x->accidents[3]);
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode GeoJsonWrite(FILE *fp, void *ctx)
+{
+  Report                    *R = (Report *)ctx;
+  PetscInt                   nreg;
+  const BogazPolygon *const *poly;
+
+  PetscFunctionBegin;
+  PetscCall(BogazGeometryGetRegions(R->geom, &nreg, &poly, NULL));
+  fprintf(fp, "{\"type\": \"FeatureCollection\", \"features\": [\n");
+  for (PetscInt r = 0; r < nreg && r < R->nreg; r++) {
+    const BogazPolygon *p = poly[r];
+    fprintf(fp, "{\"type\": \"Feature\", \"properties\": {\"index\": %" PetscInt_FMT ", \"name\": ", r);
+    JsonString(fp, R->names[r]);
+    fprintf(fp, ", \"delta_eta_m\": %.6g, \"collision\": ", (double)R->deta);
+    JsonNumber(fp, R->res[r].xi);
+    fprintf(fp, ", \"grounding\": ");
+    JsonNumber(fp, R->res[r].lambda[0] + R->res[r].lambda[1]);
+    for (int c = 0; c < 4; c++) {
+      fprintf(fp, ", \"%s_per_year\": ", cause_key[c]);
+      JsonNumber(fp, R->res[r].accidents[c]);
+    }
+    fprintf(fp, "}, \"geometry\": {\"type\": \"Polygon\", \"coordinates\": [");
+    for (PetscInt k = 0; k < p->nring; k++) {
+      PetscInt   s = p->ring_start[k], e = p->ring_start[k + 1];
+      PetscReal *ll;
+      PetscCall(PetscMalloc1(2 * (e - s), &ll));
+      PetscCall(BogazGeometryToLonLat(R->geom, e - s, &p->xy[2 * s], ll));
+      fprintf(fp, "%s[", k ? ", " : "");
+      for (PetscInt i = 0; i <= e - s; i++) fprintf(fp, "%s[%.7f, %.7f]", i ? ", " : "", (double)ll[2 * (i % (e - s))], (double)ll[2 * (i % (e - s)) + 1]);
+      fprintf(fp, "]");
+      PetscCall(PetscFree(ll));
+    }
+    fprintf(fp, "]}}%s\n", r + 1 < nreg ? "," : "");
+  }
+  fprintf(fp, "]}\n");
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode WriteDouble(hid_t g, const char *name, PetscInt n, PetscInt m, const PetscReal *v, const char *units)
+{
+  hsize_t dims[2] = {(hsize_t)n, (hsize_t)m};
+  hid_t   sp = H5Screate_simple(m > 0 ? 2 : 1, dims, NULL), ds = H5Dcreate2(g, name, H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+
+  PetscFunctionBegin;
+  PetscCheck(ds >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot create dataset %s", name);
+  PetscCheck(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot write dataset %s", name);
+  {
+    hid_t ts = H5Tcopy(H5T_C_S1), as = H5Screate(H5S_SCALAR), at;
+    H5Tset_size(ts, strlen(units) + 1);
+    at = H5Acreate2(ds, "units", ts, as, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(at, ts, units);
+    H5Aclose(at);
+    H5Sclose(as);
+    H5Tclose(ts);
+  }
+  H5Dclose(ds);
+  H5Sclose(sp);
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode WriteAttr(hid_t g, const char *name, const char *s, const PetscReal *x)
+{
+  hid_t as = H5Screate(H5S_SCALAR), at;
+
+  PetscFunctionBegin;
+  if (s) {
+    hid_t ts = H5Tcopy(H5T_C_S1);
+    H5Tset_size(ts, strlen(s) + 1);
+    H5Tset_cset(ts, H5T_CSET_UTF8);
+    at = H5Acreate2(g, name, ts, as, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(at, ts, s);
+    H5Tclose(ts);
+  } else {
+    at = H5Acreate2(g, name, H5T_IEEE_F64LE, as, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(at, H5T_NATIVE_DOUBLE, x);
+  }
+  H5Aclose(at);
+  H5Sclose(as);
+  PetscFunctionReturn(0);
+}
+
+/* Results in HDF5 (format "bogaz-risk" version 1, README): /risk with per-region tables. */
+static PetscErrorCode H5Write(const char path[], Report *R, RiskStudy study)
+{
+  char             tmp[PETSC_MAX_PATH_LEN];
+  hid_t            f, g;
+  PetscInt         n = R->nreg, nloa;
+  PetscReal       *t, bal[2][3], v;
+  const PetscReal *edges, *pg, *po;
+
+  PetscFunctionBegin;
+  PetscCall(BogazH5CreateTemp(path, tmp, sizeof(tmp), &f));
+  g = H5Gcreate2(f, "risk", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  PetscCall(WriteAttr(f, "bogaz_format", "bogaz-risk", NULL));
+  v = 1;
+  PetscCall(WriteAttr(f, "bogaz_format_version", NULL, &v));
+  PetscCall(WriteAttr(g, "scenario", R->scenario, NULL));
+  PetscCall(WriteAttr(g, "delta_eta_m", NULL, &R->deta));
+  PetscCall(WriteAttr(g, "method", R->method, NULL));
+  PetscCall(WriteAttr(g, "shape", R->shape, NULL));
+  PetscCall(WriteAttr(g, "traffic", R->traffic, NULL));
+  PetscCall(WriteAttr(g, "autopilot", R->autopilot, NULL));
+  PetscCall(WriteAttr(g, "transits_per_year", NULL, &R->Q));
+  v = (PetscReal)R->runs;
+  PetscCall(WriteAttr(g, "runs", NULL, &v));
+  {
+    /* region names as one newline-separated attribute, in region order */
+    size_t len = 1;
+    char  *all;
+    for (PetscInt r = 0; r < n; r++) len += strlen(R->names[r]) + 1;
+    PetscCall(PetscCalloc1(len, &all));
+    for (PetscInt r = 0; r < n; r++) {
+      PetscCall(PetscStrlcat(all, R->names[r], len));
+      if (r + 1 < n) PetscCall(PetscStrlcat(all, "\n", len));
+    }
+    PetscCall(WriteAttr(g, "region_names", all, NULL));
+    PetscCall(PetscFree(all));
+  }
+  PetscCall(PetscMalloc1(8 * n + 1, &t));
+#define COLUMN(name, expr, units) \
+  do { \
+    for (PetscInt r = 0; r < n; r++) t[r] = (expr); \
+    PetscCall(WriteDouble(g, name, n, 0, t, units)); \
+  } while (0)
+  COLUMN("collision_xi", R->res[r].xi, "1/year^2 (Q_N Q_S P)");
+  COLUMN("collision_xi_lo", R->res[r].xi_ci[0], "1/year^2");
+  COLUMN("collision_xi_hi", R->res[r].xi_ci[1], "1/year^2");
+  COLUMN("grounding_lambda_north", R->res[r].lambda[0], "1/year");
+  COLUMN("grounding_lambda_south", R->res[r].lambda[1], "1/year");
+  COLUMN("p_ground_north", R->res[r].p_ground[0], "1");
+  COLUMN("p_ground_south", R->res[r].p_ground[1], "1");
+  COLUMN("p_overlap", R->res[r].p_overlap, "1");
+  COLUMN("head_on_candidates", R->res[r].head_on_candidates, "1/year");
+#undef COLUMN
+  for (int c = 0; c < 4; c++)
+    for (PetscInt r = 0; r < n; r++) {
+      t[r * 4 + c] = R->res[r].accidents[c];
+    }
+  PetscCall(WriteDouble(g, "accidents_per_year", n, 4, t, "1/year; columns head_on, overtaking, failure_to_turn, powered_grounding"));
+  for (int c = 0; c < 4; c++)
+    for (PetscInt r = 0; r < n; r++) {
+      t[(r * 4 + c) * 2]     = R->res[r].accidents_ci[c][0];
+      t[(r * 4 + c) * 2 + 1] = R->res[r].accidents_ci[c][1];
+    }
+  {
+    hsize_t dims[3] = {(hsize_t)n, 4, 2};
+    hid_t   sp = H5Screate_simple(3, dims, NULL), ds = H5Dcreate2(g, "accidents_interval", H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, t);
+    H5Dclose(ds);
+    H5Sclose(sp);
+  }
+  PetscCall(RiskStudyGetClassResults(study, &nloa, &edges, &pg, &po));
+  PetscCall(WriteDouble(g, "loa_edges", nloa + 1, 0, edges, "m"));
+  PetscCall(WriteDouble(g, "p_ground_by_class", 2 * nloa, n, pg, "1; rows (direction north, south) x LOA class, columns regions"));
+  PetscCall(WriteDouble(g, "p_overlap_by_class", nloa * nloa, n, po, "1; rows northbound class x southbound class, columns regions"));
+  PetscCall(RiskStudyGetBalance(study, bal));
+  PetscCall(WriteDouble(g, "mass_balance", 2, 3, &bal[0][0], "1; rows north, south; columns entered, grounded, exited"));
+  PetscCall(PetscFree(t));
+  H5Gclose(g);
+  PetscCall(BogazH5Commit(&f, tmp, path));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode PrintTable(Report *R)
+{
+  PetscReal tot[6] = {0, 0, 0, 0, 0, 0};
+  PetscInt  order[64];
+
+  PetscFunctionBegin;
+  printf("traffic-risk: %s, delta eta %+.3f m, %s method (%s shape), %s autopilot, Q = %.0f transits/year, %lld runs, %.1f s\n\n", R->scenario, (double)R->deta, R->method, R->shape, R->autopilot, (double)R->Q, (long long)R->runs, R->seconds);
+  printf("%-2s %-48s %11s %9s %9s %9s %9s %9s %9s\n", "", "region", "xi", "Lambda N", "Lambda S", "head-on", "overtake", "no-turn", "ground");
+  printf("%-2s %-48s %11s %9s %9s %9s %9s %9s %9s\n", "", "", "(1/yr^2)", "(1/yr)", "(1/yr)", "(acc/yr)", "(acc/yr)", "(acc/yr)", "(acc/yr)");
+  for (PetscInt r = 0; r < R->nreg; r++) {
+    const RiskRegionResult *x = &R->res[r];
+    printf("%-2" PetscInt_FMT " %-48.48s %11.4g %9.4g %9.4g %9.3g %9.3g %9.3g %9.3g\n", r, R->names[r], (double)x->xi, (double)x->lambda[0], (double)x->lambda[1], (double)x->accidents[0], (double)x->accidents[1], (double)x->accidents[2], (double)x->accidents[3]);
+    for (int c = 0; c < 4; c++) tot[c] += x->accidents[c];
+    tot[4] += x->xi;
+    tot[5] += x->lambda[0] + x->lambda[1];
+  }
+  printf("%-2s %-48s %11.4g %19.4g %9.3g %9.3g %9.3g %9.3g\n", "", "total", (double)tot[4], (double)tot[5], (double)tot[0], (double)tot[1], (double)tot[2], (double)tot[3]);
+  printf("\nxi/Lambda (whole strait): %.4g; expected accidents per year, all types: %.3g\n", tot[5] > 0 ? (double)(tot[4] / tot[5]) : NAN, (double)(tot[0] + tot[1] + tot[2] + tot[3]));
+  /* rankings */
+  for (int pass = 0; pass < 2; pass++) {
+    for (PetscInt r = 0; r < R->nreg; r++) order[r] = r;
+    for (PetscInt a = 0; a < R->nreg; a++)
+      for (PetscInt b = a + 1; b < R->nreg; b++) {
+        PetscReal va = pass ? R->res[order[a]].lambda[0] + R->res[order[a]].lambda[1] : R->res[order[a]].xi;
+        PetscReal vb = pass ? R->res[order[b]].lambda[0] + R->res[order[b]].lambda[1] : R->res[order[b]].xi;
+        if (vb > va) {
+          PetscInt tmp = order[a];
+          order[a]     = order[b];
+          order[b]     = tmp;
+        }
+      }
+    printf("%s:", pass ? "ranked by ramming/grounding" : "ranked by collision");
+    for (PetscInt r = 0; r < PetscMin(R->nreg, 5); r++) printf(" %" PetscInt_FMT, order[r]);
+    printf(" ...\n");
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Run(int argc, char **argv)
+{
+  char        scenario[PETSC_MAX_PATH_LEN] = "bosphorus-scenarios.h5", traffic_path[PETSC_MAX_PATH_LEN] = BOGAZ_DATADIR "/bosphorus/traffic.json";
+  char        geometry[PETSC_MAX_PATH_LEN] = BOGAZ_DATADIR "/bosphorus", out[PETSC_MAX_PATH_LEN] = "risk.h5", autopilot[64] = "los-pid";
+  PetscReal   deta = 0.35, q = -1;
+  PetscInt    bins[4] = {6, 5, 5, 3}, nsamp = 2000, seed = 20031994;
+  PetscBool   json = PETSC_FALSE;
+  RiskMethod  method = RISK_METHOD_DISCRETE;
+  RiskShape   shape  = RISK_SHAPE_LINEAR;
+  RiskTraffic traffic;
+  RiskStrait  strait;
+  RiskStudy   study;
+  Report      rep;
+  Progress    prog;
+  PetscMPIInt rank;
+  int         c;
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
+  optind = 1;
+  opterr = 0;
+  while ((c = getopt_long(argc, argv, ":h", longopts, NULL)) != -1) {
+    switch (c) {
+    case 's': PetscCall(PetscStrncpy(scenario, optarg, sizeof(scenario))); break;
+    case 'd': PetscCall(BogazParseReal("--delta-eta", optarg, -2, 2, &deta)); break;
+    case 't': PetscCall(PetscStrncpy(traffic_path, optarg, sizeof(traffic_path))); break;
+    case 'g': PetscCall(PetscStrncpy(geometry, optarg, sizeof(geometry))); break;
+    case 'm': PetscCall(RiskMethodFromName(optarg, &method)); break;
+    case 'f': PetscCall(RiskShapeFromName(optarg, &shape)); break;
+    case 'b': {
+      PetscReal v[4];
+      PetscInt  n = 4;
+      PetscCall(BogazParseRealList("--bins", optarg, 1, 200, &n, v));
+      PetscCheck(n == 4, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "--bins needs four numbers L,X,E,T, got %" PetscInt_FMT, n);
+      for (int k = 0; k < 4; k++) {
+        PetscCheck(v[k] == (PetscInt)v[k], PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "--bins: %g is not a whole number", (double)v[k]);
+        bins[k] = (PetscInt)v[k];
+      }
+    } break;
+    case 'n': PetscCall(BogazParseInt("--samples", optarg, 20, 10000000, &nsamp)); break;
+    case 'r': PetscCall(BogazParseInt("--seed", optarg, 0, PETSC_MAX_INT, &seed)); break;
+    case 'q': PetscCall(BogazParseReal("--transits", optarg, 1e-6, 1e9, &q)); break;
+    case 'a': PetscCall(PetscStrncpy(autopilot, optarg, sizeof(autopilot))); break;
+    case 'o': PetscCall(PetscStrncpy(out, optarg, sizeof(out))); break;
+    case 'j': json = PETSC_TRUE; break;
+    case 'h': Usage(stdout); PetscFunctionReturn(0);
+    case ':': SETERRQ(PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "option %s needs a value (see traffic-risk --help)", argv[optind - 1]);
+    default: SETERRQ(PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "unknown option %s (see traffic-risk --help)", argv[optind - 1]);
+    }
+  }
+  PetscCheck(optind == argc, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "unexpected argument '%s' (see traffic-risk --help)", argv[optind]);
+  {
+    size_t n = strlen(out);
+    PetscCheck(n > 3 && !strcmp(out + n - 3, ".h5"), PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "--out %s must end in .h5 (the .json, .csv and .geojson files are named after it)", out);
+  }
+  PetscCall(RiskTrafficLoad(traffic_path, &traffic));
+  if (q > 0) PetscCall(RiskTrafficSetTransits(&traffic, q));
+  PetscCall(RiskStraitCreate(PETSC_COMM_WORLD, geometry, scenario, deta, &traffic, &strait));
+  if (autopilot[0]) PetscCall(RiskStraitSetAutopilot(strait, autopilot));
+  PetscCall(RiskStudyCreate(PETSC_COMM_WORLD, &study));
+  PetscCall(RiskStudySetTraffic(study, &traffic));
+  PetscCall(RiskStraitSetUpStudy(strait, study));
+  PetscCall(RiskStudySetMethod(study, method));
+  PetscCall(RiskStudySetShape(study, shape));
+  PetscCall(RiskStudySetBins(study, bins[0], bins[1], bins[2], bins[3]));
+  PetscCall(RiskStudySetSamples(study, nsamp, seed));
+  PetscCall(RiskStudySetFromOptions(study));
+  prog.tty = (PetscBool)isatty(STDERR_FILENO) && isatty(STDOUT_FILENO);
+  prog.t0  = Now();
+  PetscCall(RiskStudySetMonitor(study, Monitor, &prog));
+  PetscCall(RiskStudyRun(study));
+
+  PetscCall(PetscMemzero(&rep, sizeof(rep)));
+  PetscCall(RiskStudyGetRegionResults(study, &rep.nreg, &rep.res));
+  rep.scenario = scenario;
+  rep.deta     = deta;
+  rep.method   = RiskMethodName(method);
+  rep.shape    = RiskShapeName(shape);
+  rep.traffic  = traffic.name;
+  rep.autopilot = autopilot;
+  rep.Q        = traffic.transits_per_year;
+  rep.seconds  = Now() - prog.t0;
+  PetscCall(RiskStudyGetRunCount(study, &rep.runs));
+  PetscCall(RiskStraitGetGeometry(strait, &rep.geom));
+  PetscCall(BogazGeometryGetRegions(rep.geom, &rep.nreg, NULL, &rep.names));
+  if (rank == 0) {
+    char base[PETSC_MAX_PATH_LEN], path[PETSC_MAX_PATH_LEN];
+    PetscCall(PetscStrncpy(base, out, sizeof(base)));
+    base[strlen(base) - 3] = 0;
+    PetscCall(H5Write(out, &rep, study));
+    PetscCall(PetscSNPrintf(path, sizeof(path), "%s.json", base));
+    PetscCall(WriteText(path, "JSON", JsonWrite, &rep));
+    PetscCall(PetscSNPrintf(path, sizeof(path), "%s.csv", base));
+    PetscCall(WriteText(path, "CSV", CsvWrite, &rep));
+    PetscCall(PetscSNPrintf(path, sizeof(path), "%s.geojson", base));
+    PetscCall(WriteText(path, "GeoJSON", GeoJsonWrite, &rep));
+    if (json) PetscCall(JsonWrite(stdout, &rep));
+    else {
+      PetscCall(PrintTable(&rep));
+      printf("wrote %s (+ %s.json, %s.csv, %s.geojson)\n", out, base, base, base);
+    }
+    fflush(stdout);
+  }
+  PetscCall(RiskStudyDestroy(&study));
+  PetscCall(RiskStraitDestroy(&strait));
+  PetscCall(RiskTrafficDestroy(&traffic));
+  PetscFunctionReturn(0);
+}
+
+int main(int argc, char **argv)
+{
+  int            targc, pargc;
+  char         **targv, **pargv;
+  PetscErrorCode ierr;
+
+  if (BogazToolSplitArgs(argc, argv, longopts, &targc, &targv, &pargc, &pargv)) return 1;
+  ierr = PetscInitialize(&pargc, &pargv, NULL, "traffic-risk: regional casualty risk (see traffic-risk --help)");
+  if (ierr) return 1;
+  ierr = BogazToolInitialize("traffic-risk");
+  if (!ierr) ierr = Run(targc, targv);
+  ierr = BogazToolFinalize(ierr);
+  free(targv);
+  free(pargv);
+  return ierr;
+}

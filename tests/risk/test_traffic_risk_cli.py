@@ -1,0 +1,108 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""traffic-risk end to end on an analytic scenario, and its bad-input catalogue.
+
+Run: test_traffic_risk_cli.py TRAFFIC_RISK WRITE_SCENARIO DATA_DIR
+"""
+import csv
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+tool, writer, data = sys.argv[1], sys.argv[2], sys.argv[3]
+failures = []
+count = 0
+
+
+def expect(cond, what):
+    global count
+    count += 1
+    print(("ok   " if cond else "FAIL ") + what)
+    if not cond:
+        failures.append(what)
+
+
+def bad(name, args, msg, outs):
+    r = subprocess.run([tool] + args, capture_output=True, text=True, timeout=300)
+    made = [o for o in outs if os.path.exists(o)]
+    expect(1 <= r.returncode <= 127 and msg.lower() in r.stderr.lower() and not made and "PETSC ERROR" not in r.stderr,
+           f"{name}: exit {r.returncode}, {r.stderr.strip()[:160]!r}" + (f", created {made}" if made else ""))
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    scen = os.path.join(tmp, "scen.h5")
+    r = subprocess.run([writer, scen], capture_output=True, text=True, timeout=300)
+    if r.returncode != 0:
+        print(r.stdout, r.stderr)
+        sys.exit(1)
+    out = os.path.join(tmp, "risk.h5")
+    base = out[:-3]
+    r = subprocess.run([tool, "--scenario", scen, "--delta-eta", "0.35", "--bins", "2,3,3,2", "--out", out, "--json"],
+                       capture_output=True, text=True, timeout=600)
+    expect(r.returncode == 0, f"run: exit {r.returncode} {r.stderr.strip()[:200]}")
+    if r.returncode == 0:
+        summary = json.loads(r.stdout)
+        regions = summary["regions"]
+        expect(len(regions) == 10 and all(k in regions[0] for k in ("name", "collision", "grounding", "accidents_per_year")),
+               "JSON summary: 10 regions with name, collision, grounding, accidents per year")
+        with open(base + ".json") as f:
+            expect(json.load(f) == summary, "the .json file equals the summary on stdout")
+        with open(base + ".csv") as f:
+            rows = list(csv.DictReader(f))
+        expect(len(rows) == 10 and all(abs(float(rows[i]["collision_xi"]) - (regions[i]["collision"] or 0)) <= 1e-5 * abs(float(rows[i]["collision_xi"])) + 1e-300 for i in range(10)),
+               "CSV collision column matches the JSON")
+        with open(base + ".geojson") as f:
+            gj = json.load(f)
+        expect(gj["type"] == "FeatureCollection" and len(gj["features"]) == 10 and gj["features"][4]["properties"]["name"] == regions[4]["name"],
+               "GeoJSON: 10 region polygons with names and risk properties")
+        lon, lat = gj["features"][0]["geometry"]["coordinates"][0][0]
+        expect(28.9 < lon < 29.2 and 40.9 < lat < 41.3, f"GeoJSON in lon/lat ({lon:.4f}, {lat:.4f})")
+        try:
+            import h5py
+            with h5py.File(out, "r") as f:
+                g = f["risk"]
+                xi = g["collision_xi"][...]
+                acc = g["accidents_per_year"][...]
+                bal = g["mass_balance"][...]
+            expect(all(abs(xi[i] - (regions[i]["collision"] or 0)) <= 1e-5 * abs(xi[i]) + 1e-300 for i in range(10)), "HDF5 collision_xi matches the JSON")
+            expect(abs(acc[3, 2] - regions[3]["accidents_per_year"]["failure_to_turn"]) <= 1e-5 * abs(acc[3, 2]) + 1e-300, "HDF5 accidents table matches the JSON")
+            expect(all(abs(bal[d, 0] - bal[d, 1] - bal[d, 2]) < 1e-10 for d in range(2)), f"mass balance entered = grounded + exited ({bal.tolist()})")
+        except ImportError:
+            expect(False, "Debian's python3-h5py is needed")
+
+    outs = [out, base + ".json", base + ".csv", base + ".geojson"]
+    for o in outs:
+        if os.path.exists(o):
+            os.remove(o)
+    args = ["--scenario", scen, "--out", out, "--bins", "1,1,1,1"]
+    bad("scenario without that delta eta", args + ["--delta-eta", "0.2"], "0.200", outs)
+    bad("missing scenario file", ["--scenario", os.path.join(tmp, "none.h5"), "--out", out], "none.h5", outs)
+    trunc = os.path.join(tmp, "trunc.json")
+    with open(os.path.join(data, "bosphorus", "traffic.json")) as f:
+        text = f.read()
+    with open(trunc, "w") as f:
+        f.write(text[: len(text) // 2])
+    bad("malformed traffic file", args + ["--traffic", trunc], "not valid JSON", outs)
+    neg = os.path.join(tmp, "neg.json")
+    with open(neg, "w") as f:
+        f.write(text.replace('"transits_per_year": 50000', '"transits_per_year": -50000'))
+    bad("negative Q in the traffic file", args + ["--traffic", neg], "transits_per_year", outs)
+    sums = os.path.join(tmp, "sums.json")
+    with open(sums, "w") as f:
+        f.write(text.replace("[0.5, 0.3, 0.2]", "[0.5, 0.3, 0.3]"))
+    bad("distribution that does not sum to one", args + ["--traffic", sums], "sum to", outs)
+    bad("negative --transits", args + ["--transits", "-5"], "outside the allowed range", outs)
+    bad("NaN delta eta", args + ["--delta-eta", "nan"], "finite", outs)
+    bad("delta eta beyond 2 m", args + ["--delta-eta", "2.5"], "outside the allowed range", outs)
+    bad("three bins", ["--scenario", scen, "--out", out, "--bins", "1,2,3"], "four numbers", outs)
+    bad("unknown method", args + ["--method", "quantum"], "unknown method", outs)
+    bad("unknown shape", args + ["--shape", "cubic"], "unknown shape", outs)
+    bad("too few samples", args + ["--method", "montecarlo", "--samples", "5"], "outside the allowed range", outs)
+    bad("unknown autopilot", args + ["--autopilot", "nope"], "unknown autopilot", outs)
+    bad("output not .h5", ["--scenario", scen, "--out", os.path.join(tmp, "r.txt")], "must end in .h5", outs)
+    bad("unknown option", args + ["--frobnicate"], "unknown option", outs)
+
+print(f"traffic-risk: {count - len(failures)} of {count} checks pass")
+sys.exit(1 if failures else 0)
