@@ -11,7 +11,7 @@ OUT        ?= out
 DEBS := gcc g++ make cmake pkg-config meson ninja-build \
         petsc-dev libpetsc-real3.18-dev libsuitesparse-dev libhdf5-openmpi-dev hdf5-tools \
         openmpi-bin libopenmpi-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev \
-        libproj-dev proj-data libcjson-dev libopenblas0-pthread \
+        libproj-dev proj-data libcjson-dev libopenblas0-pthread clang libclang-rt-14-dev \
         python3 python3-h5py python3-numpy python3-matplotlib python3-shapely python3-pyproj
 
 .PHONY: all deps build demo test bench clean

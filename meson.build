@@ -32,6 +32,11 @@ if sanitize != 'none'
   add_project_arguments(san_args, language : ['c', 'cpp'])
   add_project_link_arguments(san_args, language : ['c', 'cpp'])
 endif
+if get_option('fuzz')
+  assert(cc.get_id() == 'clang', 'fuzz targets need clang: CC=clang CXX=clang++ meson setup -Dfuzz=true ...')
+  # coverage instrumentation for the libraries; the targets link libFuzzer's main
+  add_project_arguments('-fsanitize=fuzzer-no-link', language : ['c', 'cpp'])
+endif
 
 bogaz_deps = [petsc_dep, mpi_dep, hdf5_dep, m_dep]
 python3 = find_program('/usr/bin/python3', 'python3', required : false)
@@ -42,6 +47,9 @@ subdir('vessel')
 subdir('risk')
 if get_option('tests')
   subdir('tests')
+endif
+if get_option('fuzz')
+  subdir('tests/fuzz')
 endif
 
 summary({
@@ -59,4 +67,5 @@ summary({
   'tests' : get_option('tests'),
   'benchmarks' : get_option('benchmarks'),
   'sanitize' : sanitize,
+  'fuzz' : get_option('fuzz'),
 }, section : 'Options')

@@ -294,8 +294,14 @@ PetscErrorCode BogazH5CreateTemp(const char path[], char tmp[], size_t len, hid_
     H5E_auto2_t func;
     void       *data;
     H5Eget_auto2(H5E_DEFAULT, &func, &data);
+    hid_t       fapl = H5Pcreate(H5P_FILE_ACCESS);
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-    *file = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    /* The 1.8+ file format checksums all metadata (superblock, object headers, link tables),
+       so a damaged file is refused by HDF5's checks instead of being walked into: fuzzing
+       found libhdf5 reading out of bounds in a damaged old-style symbol table. */
+    H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
+    *file = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+    H5Pclose(fapl);
     H5Eset_auto2(H5E_DEFAULT, func, data);
   }
   PetscCheck(*file >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot create %s: is the folder writable?", tmp);

@@ -101,6 +101,15 @@ static PetscErrorCode Run(void)
   snprintf(path, sizeof(path), "test_io_%d.h5", (int)getpid());
   PetscCall(BogazMeshSave(a, path));
   PetscCall(BogazMeshLoad(PETSC_COMM_WORLD, path, &b));
+  {
+    /* regression (fuzzing): files are written in the checksummed 1.8+ format (superblock
+       version >= 2), since libhdf5 read out of bounds in a damaged old-style symbol table */
+    hid_t       f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    H5F_info2_t info;
+    H5Fget_info2(f, &info);
+    EXPECT(info.super.version >= 2, "superblock version %u: metadata is not checksummed", info.super.version);
+    H5Fclose(f);
+  }
 
   PetscCall(BogazMeshGetSizes(b, &nv2, &nt2, &nb2));
   EXPECT(nv == nv2 && nt == nt2 && nb == nb2, "sizes differ after the round trip");
