@@ -139,22 +139,23 @@ PetscReal RiskLineGroundingMass(const RiskLine *line, RiskDensity dens, PetscRea
 /* ------------------------------------------------------------------------------------- */
 /* What a run from a region's entrance station to its exit station reports: the crossing on each
    checkline of the region in travel order and then on the exit station (x along the line, NAN if
-   not reached), whether and after which line the ship rammed or grounded, and the heading (rad)
-   and speed over ground (m/s) at the exit station. */
+   not reached), whether and after which line the ship rammed or grounded, the heading (rad,
+   nautical: clockwise from north) and speed through the water (m/s) at the exit station, and
+   the mean speed over ground (m/s) of the run. */
 typedef struct {
   PetscInt  nline;
   PetscReal x[64];
   PetscBool contact;
   PetscInt  contact_line; /* index into x of the first line not reached (x[contact_line] = NAN) */
-  PetscReal exit_heading, exit_sog, mean_sog;
+  PetscReal exit_heading, exit_stw, mean_sog;
 } RiskRun;
 
 /* Positions along a line run from its west (European) end to its east (Asian) end, so that the
    entrance offset, starboard positive, adds to the position northbound and subtracts from it
    southbound.
    Run one ship of length loa (m) through region r in direction dir (RISK_NORTH/RISK_SOUTH),
-   entering at position x_in (m along the entrance station) with heading (rad, NAN: follow the
-   route) and speed over ground (m/s, NAN: the calm-water speed), with pilot errors eps and tau
+   entering at position x_in (m along the entrance station) with heading (rad, NAN: the route's)
+   and speed through the water (m/s, NAN: the calm-water speed), with pilot errors eps and tau
    (s). Must be deterministic. */
 typedef PetscErrorCode (*RiskRunFn)(void *ctx, PetscInt dir, PetscInt region, PetscReal loa, PetscReal x_in,
                                     PetscReal heading, PetscReal sog, PetscReal eps, PetscReal tau, RiskRun *run);
@@ -199,7 +200,9 @@ PetscErrorCode RiskStudySetSamples(RiskStudy study, PetscInt nsamples, PetscInt6
 /* Cell size (m) of the checkline densities (default 1 m). */
 PetscErrorCode RiskStudySetResolution(RiskStudy study, PetscReal h);
 /* Options (prefix -risk_): -risk_method, -risk_shape, -risk_bins nloa,nx,neps,ntau, -risk_samples,
-   -risk_seed, -risk_cell. */
+   -risk_seed, -risk_cell, -risk_fit_entrance (start each region in the heading and speed fitted
+   to the previous region's exits, as the reference study did; off by default: a ship started
+   mid-bend without its yaw rate runs aground where the real one would not). */
 PetscErrorCode RiskStudySetFromOptions(RiskStudy study);
 /* Run every region for both directions. Collective: runs are split over the ranks; the results
    do not depend on the number of ranks. */
@@ -226,7 +229,9 @@ typedef struct _p_RiskStrait *RiskStrait;
    crossings) from a strait folder, the current of the scenario with the given delta eta (m),
    bends for failure-to-turn grounding. Runs use the vessel module: the ship of the run's LOA
    (options -ship_*), the autopilot with the pilot errors (-ap_*), the traffic's calm-water
-   speeds. Each region's run starts on its entrance station on the route's heading. */
+   speeds. Each region's run starts on its entrance station, on the route's heading at the
+   calm-water speed, or (-risk_fit_entrance) with the heading and speed fitted to the previous
+   region's exits. */
 PetscErrorCode RiskStraitCreate(MPI_Comm comm, const char geometry[], const char scenario[], PetscReal delta_eta,
                                 const RiskTraffic *traffic, RiskStrait *strait);
 PetscErrorCode RiskStraitSetAutopilot(RiskStrait strait, const char type[]);

@@ -161,7 +161,7 @@ static PetscErrorCode Hull(void *ctx, PetscReal loa, PetscReal *B, PetscReal *T)
 
 /* One region's run with the vessel module: start on the entrance station at x_in, sail the
    direction's route with the autopilot and the pilot errors to just past the exit station. */
-static PetscErrorCode Run(void *ctx, PetscInt dir, PetscInt r, PetscReal loa, PetscReal x_in, PetscReal heading, PetscReal sog, PetscReal eps, PetscReal tau, RiskRun *run)
+static PetscErrorCode Run(void *ctx, PetscInt dir, PetscInt r, PetscReal loa, PetscReal x_in, PetscReal heading, PetscReal stw, PetscReal eps, PetscReal tau, RiskRun *run)
 {
   RiskStrait        R = (RiskStrait)ctx;
   Ship              ship = NULL;
@@ -173,8 +173,6 @@ static PetscErrorCode Run(void *ctx, PetscInt dir, PetscInt r, PetscReal loa, Pe
   PetscInt          seg = -1, nl = 0, nc = R->ncheck_r[r];
 
   PetscFunctionBegin;
-  (void)heading; /* the transit starts on the route's heading at the calm-water speed */
-  (void)sog;
   PetscCall(GetShip(R, loa, &ship));
   PetscCall(ShipAutopilotCreate(ship, &ap));
   if (R->autopilot[0]) PetscCall(ShipAutopilotSetType(ap, R->autopilot));
@@ -183,6 +181,11 @@ static PetscErrorCode Run(void *ctx, PetscInt dir, PetscInt r, PetscReal loa, Pe
   PetscCall(ShipAutopilotSetUp(ap));
   LinePoint(in, x_in, p);
   ShipRouteProject(R->route[dir], p[0], p[1], &seg, &s0, &off);
+  {
+    PetscReal q0[2], h0;
+    ShipRoutePoint(R->route[dir], s0, q0, &h0);
+    PetscCall(PetscInfo(NULL, "region %" PetscInt_FMT " dir %" PetscInt_FMT " x_in %g: heading %g (route %g) deg, stw %g\n", r, dir, (double)x_in, (double)(heading * 180 / PETSC_PI), (double)(h0 * 180 / PETSC_PI), (double)stw));
+  }
   seg = -1;
   LinePoint(out, 0.5 * (LineLength(out)), q); /* the exit station's middle, unless the lane crosses it */
   {
@@ -200,6 +203,11 @@ static PetscErrorCode Run(void *ctx, PetscInt dir, PetscInt r, PetscReal loa, Pe
   spec.s_end      = s1 + 150; /* past the exit station, so that its crossing is recorded */
   spec.speed      = R->speed[dir];
   spec.dt_out     = 10;
+  /* a ship that has not reached the exit station in three times the nominal time (plus ten
+     minutes) is not making way: the run ends there and counts as a casualty */
+  spec.tmax       = 3 * (s1 - s0 + 150) / R->speed[dir] + 600;
+  spec.heading0   = heading; /* NAN in the first region: the route's heading */
+  spec.speed0     = stw;     /* NAN in the first region: the calm-water speed */
   PetscCall(ShipTransitRun(ship, ap, R->cur, R->route[dir], R->geom, &spec, &res));
   for (PetscInt k = 0; k < nc; k++) {
     PetscInt gi = R->check_of[r * MAXLINE_R + (dir == RISK_NORTH ? k : nc - 1 - k)];
@@ -224,9 +232,9 @@ static PetscErrorCode Run(void *ctx, PetscInt dir, PetscInt r, PetscReal loa, Pe
     PetscReal sum = 0;
     for (PetscInt i = 0; i < res.ntrack; i++) sum += res.track[9 * i + 5];
     run->exit_heading = res.track[9 * (res.ntrack - 1) + 3];
-    run->exit_sog     = res.track[9 * (res.ntrack - 1) + 5];
+    run->exit_stw     = res.track[9 * (res.ntrack - 1) + 4];
     run->mean_sog     = sum / res.ntrack;
-  } else run->exit_heading = run->exit_sog = run->mean_sog = NAN;
+  } else run->exit_heading = run->exit_stw = run->mean_sog = NAN;
   PetscCall(ShipTransitResultReset(&res));
   PetscCall(ShipAutopilotDestroy(&ap));
   PetscFunctionReturn(0);

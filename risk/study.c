@@ -34,6 +34,7 @@ struct _p_RiskStudy {
   RiskRegionResult *res;
   PetscReal   *p_ground_class, *p_overlap_class; /* [(dir*nloa + l)*nregion + r], [(l*nloa + l')*nregion + r] */
   PetscReal    balance[2][3];
+  PetscBool    fit_entrance; /* start each region's runs in the fitted exit state of the previous region */
   RiskMonitorFn monitor;
   void        *monitor_ctx;
 };
@@ -332,6 +333,7 @@ PetscErrorCode RiskStudySetFromOptions(RiskStudy S)
     S->seed = seed;
   }
   PetscCall(PetscOptionsReal("-risk_cell", "cell size of the checkline densities, m", "RiskStudySetResolution", S->cell, &S->cell, NULL));
+  PetscCall(PetscOptionsBool("-risk_fit_entrance", "start each region in the heading and speed fitted to the previous region's exits (the study's choice) instead of on the route", "RiskStudySetFromOptions", S->fit_entrance, &S->fit_entrance, NULL));
   PetscOptionsEnd();
   PetscCall(RiskStudySetSamples(S, S->nsamples, S->seed));
   PetscCall(RiskStudySetResolution(S, S->cell));
@@ -397,7 +399,7 @@ static void PackRun(const RiskRun *run, PetscInt nl, PetscReal *rec)
   rec[nl]     = run->contact ? 1 : 0;
   rec[nl + 1] = run->contact ? (PetscReal)run->contact_line : -1;
   rec[nl + 2] = run->exit_heading;
-  rec[nl + 3] = run->exit_sog;
+  rec[nl + 3] = run->exit_stw;
   rec[nl + 4] = run->mean_sog;
 }
 
@@ -555,7 +557,9 @@ static PetscErrorCode RunDiscrete(RiskStudy S)
   for (int dir = 0; dir < 2; dir++) {
     for (PetscInt l = 0; l < nl; l++) {
       RiskDensity entry, exitd;
-      PetscReal   fit[4] = {NAN, 0, NAN, 0}; /* heading = fit0 + fit1 x, sog = fit2 + fit3 x at the entrance */
+      /* entrance state: heading = fit0 + fit1 x, speed = fit2 + fit3 x, each clamped to the range
+         of the exits it was fitted to [fit4, fit5] and [fit6, fit7] */
+      PetscReal   fit[8] = {NAN, 0, NAN, 0, -PETSC_MAX_REAL, PETSC_MAX_REAL, -PETSC_MAX_REAL, PETSC_MAX_REAL};
       const RiskLine *st0 = &S->station[dir == RISK_NORTH ? 0 : nreg];
       PetscCall(RiskDensityCreate(0, st0->length, S->cell, &entry));
       /* the traffic's entrance offsets from the lane mid-line, starboard positive */
@@ -583,6 +587,7 @@ static PetscErrorCode RunDiscrete(RiskStudy S)
         PetscReal        x0, h, xe[201], xq[201], xn[201], pq[200 * NPIECE], pn[200 * NPIECE], pw[200], *rec, grounded = 0, iv[MAXLINE][16][2], sw = 0, ssog = 0;
         PetscInt         niv[MAXLINE], ncell;
         PetscReal        wtot = 0, sx = 0, sxx = 0, sy = 0, sxy = 0, sz = 0, sxz = 0, href = NAN; /* least-squares sums */
+        PetscReal        hrange[2] = {PETSC_MAX_REAL, -PETSC_MAX_REAL}, srange[2] = {PETSC_MAX_REAL, -PETSC_MAX_REAL};
         nline = RegionLines(S, dir, r, lines);
         for (PetscInt k = 0; k < nline; k++) niv[k] = ZoneIntervals(lines[k], S->beam[l], S->draught[l], iv[k], 16);
         PetscCall(RiskDensityCreate(0, lines[nline - 1]->length, S->cell, &exitd));
@@ -648,7 +653,12 @@ static PetscErrorCode RunDiscrete(RiskStudy S)
           RiskRun  run;
           if (i % size != rank || xq[j] <= 0) continue;
           PetscCall(PetscMemzero(&run, sizeof(run)));
-          PetscCall(S->run(S->ctx, dir, r, S->loa_node[l], xn[j], fit[0] + fit[1] * xn[j], fit[2] + fit[3] * xn[j], ex[a], tx[b], &run));
+          {
+            /* NAN (first region, or no exit to fit) stays NAN: the runner's default */
+            PetscReal hd = S->fit_entrance && fit[0] == fit[0] ? PetscMax(fit[4], PetscMin(fit[5], fit[0] + fit[1] * xn[j])) : NAN;
+            PetscReal sp = S->fit_entrance && fit[2] == fit[2] ? PetscMax(fit[6], PetscMin(fit[7], fit[2] + fit[3] * xn[j])) : NAN;
+            PetscCall(S->run(S->ctx, dir, r, S->loa_node[l], xn[j], hd, sp, ex[a], tx[b], &run));
+          }
           PackRun(&run, nline, &rec[i * RECLEN(nline)]);
         }
         PetscCall(ShareRecords(S, rec, nrun * RECLEN(nline)));
@@ -724,6 +734,10 @@ static PetscErrorCode RunDiscrete(RiskStudy S)
                   sxy += wgt * x * hd;
                   sz += wgt * sg;
                   sxz += wgt * x * sg;
+                  hrange[0] = PetscMin(hrange[0], hd);
+                  hrange[1] = PetscMax(hrange[1], hd);
+                  srange[0] = PetscMin(srange[0], sg);
+                  srange[1] = PetscMax(srange[1], sg);
                 }
               }
             }
@@ -738,11 +752,17 @@ static PetscErrorCode RunDiscrete(RiskStudy S)
         S->balance[dir][1] += grounded;
         sog[dir][l * nreg + r] = sw > 0 ? ssog / sw : NAN;
         if (wtot > 0) {
+          /* least-squares lines; below a 10 m spread of exit positions the slope is not
+             determined and the weighted means are used */
           PetscReal var = sxx / wtot - PetscSqr(sx / wtot);
-          fit[1]        = var > 1e-9 ? (sxy / wtot - sx * sy / PetscSqr(wtot)) / var : 0;
+          fit[1]        = var > 100 ? (sxy / wtot - sx * sy / PetscSqr(wtot)) / var : 0;
           fit[0]        = sy / wtot - fit[1] * sx / wtot;
-          fit[3]        = var > 1e-9 ? (sxz / wtot - sx * sz / PetscSqr(wtot)) / var : 0;
+          fit[3]        = var > 100 ? (sxz / wtot - sx * sz / PetscSqr(wtot)) / var : 0;
           fit[2]        = sz / wtot - fit[3] * sx / wtot;
+          fit[4]        = hrange[0];
+          fit[5]        = hrange[1];
+          fit[6]        = srange[0];
+          fit[7]        = srange[1];
         }
         PetscCall(PetscFree(rec));
         PetscCall(RiskDensityDestroy(&entry));
@@ -857,9 +877,11 @@ static PetscErrorCode RunSampled(RiskStudy S)
           PackRun(&run, nline, R);
           rs++;
           if (run.contact || !(R[nline - 1] == R[nline - 1])) break; /* the later regions are never read */
-          x  = R[nline - 1];
-          hd = R[nline + 2];
-          sg = R[nline + 3];
+          x = R[nline - 1];
+          if (S->fit_entrance) {
+            hd = R[nline + 2];
+            sg = R[nline + 3];
+          }
         }
       }
       PetscCall(ShareRecords(S, rec, nc * slen));

@@ -283,6 +283,8 @@ typedef struct {
   PetscReal   speed;        /* calm-water speed, m/s (0: 8 kn southbound, 12 kn northbound) */
   PetscBool   northbound;
   PetscReal   s_start, s_end; /* arc length range along the route, m (s_end < 0: the end) */
+  PetscReal   heading0;     /* initial heading, rad (NAN, the default: the route's heading there) */
+  PetscReal   speed0;       /* initial speed through the water, m/s (NAN, the default: the calm-water speed) */
 } ShipTransitSpec;
 
 typedef struct {

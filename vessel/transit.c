@@ -15,6 +15,8 @@ PetscErrorCode ShipTransitSpecDefault(ShipTransitSpec *s)
   s->tmax       = 3 * 3600;
   s->northbound = PETSC_TRUE;
   s->s_end      = -1;
+  s->heading0   = NAN;
+  s->speed0     = NAN;
   PetscFunctionReturn(0);
 }
 
@@ -99,7 +101,11 @@ PetscErrorCode ShipTransitRun(Ship ship, ShipAutopilot ap, BogazCurrent cur, Shi
   p[1] -= spec->offset * PetscSinReal(h);
   U = spec->speed > 0 ? spec->speed : (spec->northbound ? 12 : 8) * KNOT;
   PetscCall(ShipPropellerForSpeed(ship, U, &n));
-  PetscCall(ShipStateInit(ship, cur, 0, p[0], p[1], h, U, &st));
+  /* the propeller keeps the calm-water revolutions; the ship may enter with another heading and
+     speed (a risk study's fitted entrance state) */
+  PetscCheck(spec->heading0 != spec->heading0 || PetscAbsReal(spec->heading0) < 1e3, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "initial heading %g rad is not a finite angle", (double)spec->heading0);
+  PetscCheck(!(spec->speed0 > 50), PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "initial speed %g m/s is implausible", (double)spec->speed0);
+  PetscCall(ShipStateInit(ship, cur, 0, p[0], p[1], spec->heading0 == spec->heading0 ? spec->heading0 : h, spec->speed0 > 0 ? spec->speed0 : U, &st));
   res->n             = n;
   res->min_clearance = PETSC_MAX_REAL;
   res->lane_excess   = -PETSC_MAX_REAL;

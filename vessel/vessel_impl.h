@@ -118,12 +118,11 @@ PetscErrorCode ShipAutopilotPerceivedCurrent_Private(ShipAutopilot ap, BogazCurr
 PetscErrorCode ShipAutopilotCreate_Study(ShipAutopilot ap);
 PetscErrorCode ShipAutopilotCreate_LOSPID(ShipAutopilot ap);
 
-/* Wrap an angle to (-pi, pi]. */
+/* Wrap an angle to [-pi, pi]. In constant time: a loop of 2 pi steps never ends for a huge
+   angle (found when a risk study passed an unset heading of -1.8e308). */
 static inline PetscReal ShipWrapAngle(PetscReal a)
 {
-  while (a > PETSC_PI) a -= 2 * PETSC_PI;
-  while (a <= -PETSC_PI) a += 2 * PETSC_PI;
-  return a;
+  return remainder(a, 2 * PETSC_PI);
 }
 
 #endif
