@@ -1,4 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 subdir('mesh')
+subdir('solver')
 subdir('vessel')
 subdir('risk')

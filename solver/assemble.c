@@ -1,0 +1,330 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* P2-P1 Taylor-Hood residual and analytic Jacobian of the shallow-water equations (DESIGN 2.1), slip walls by rotation. */
+#include "solver_impl.h"
+
+/* Dunavant's 7-point rule, exact for degree 5 (weights sum to 1). */
+#define QA1 0.059715871789770
+#define QB1 0.470142064105115
+#define QA2 0.797426985353087
+#define QB2 0.101286507323456
+static const PetscReal QW[7]    = {0.225, 0.132394152788506, 0.132394152788506, 0.132394152788506, 0.125939180544827, 0.125939180544827, 0.125939180544827};
+static const PetscReal QL[7][3] = {
+  {1.0 / 3, 1.0 / 3, 1.0 / 3},
+  {QA1, QB1, QB1},
+  {QB1, QA1, QB1},
+  {QB1, QB1, QA1},
+  {QA2, QB2, QB2},
+  {QB2, QA2, QB2},
+  {QB2, QB2, QA2}
+};
+/* 3-point Gauss on [0, 1] for boundary edges */
+static const PetscReal GS[3] = {0.11270166537925831, 0.5, 0.88729833462074169};
+static const PetscReal GW[3] = {5.0 / 18, 8.0 / 18, 5.0 / 18};
+
+#define NE 15 /* element unknowns: 6 P2 nodes x (u, v), 3 P1 eta */
+
+/* Regularisation of |u| so that the friction Jacobian is defined at rest, m/s. */
+#define SPEED_EPS 1e-8
+/* Width of the smoothed inflow indicator on open boundaries, m/s. */
+#define INFLOW_EPS 1e-2
+
+static inline void P2Basis(const PetscReal l[3], const PetscReal gl[3][2], PetscReal phi[6], PetscReal dphi[6][2])
+{
+  for (PetscInt k = 0; k < 3; k++) {
+    PetscInt k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+    phi[k]         = l[k] * (2 * l[k] - 1);
+    dphi[k][0]     = (4 * l[k] - 1) * gl[k][0];
+    dphi[k][1]     = (4 * l[k] - 1) * gl[k][1];
+    phi[3 + k]     = 4 * l[k1] * l[k2];
+    dphi[3 + k][0] = 4 * (l[k1] * gl[k2][0] + l[k2] * gl[k1][0]);
+    dphi[3 + k][1] = 4 * (l[k1] * gl[k2][1] + l[k2] * gl[k1][1]);
+  }
+}
+
+/* Exact-solution forcing at a point: momentum body force Fm (m/s^2) and continuity source S (m/s). */
+static void ExactForcing(SweSolver s, PetscReal x, PetscReal y, PetscReal h, const PetscReal gh[2], PetscReal Fm[2], PetscReal *S)
+{
+  const SweParams *p = &s->par;
+  PetscReal        u[2], gu[4], lap[2], eta, ge[2], H, dHe, dHh, sp, k, dks, dkH, w[2];
+
+  s->exact(x, y, s->exact_ctx, u, gu, lap, &eta, ge);
+  s->column(p, h, eta, &H, &dHe, &dHh);
+  sp = PetscSqrtReal(u[0] * u[0] + u[1] * u[1] + SPEED_EPS * SPEED_EPS);
+  s->friction(p, sp, H, &k, &dks, &dkH);
+  w[0] = s->tau[0] / (p->rho * H);
+  w[1] = s->tau[1] / (p->rho * H);
+  for (PetscInt c = 0; c < 2; c++) {
+    PetscReal adv = p->advection ? u[0] * gu[2 * c] + u[1] * gu[2 * c + 1] : 0;
+    PetscReal cor = p->coriolis ? (c == 0 ? -p->f * u[1] : p->f * u[0]) : 0;
+    Fm[c]         = adv + p->g * ge[c] + cor - p->nu * lap[c] + k * u[c] - w[c];
+  }
+  *S = H * (gu[0] + gu[3]) + u[0] * (dHh * gh[0] + dHe * ge[0]) + u[1] * (dHh * gh[1] + dHe * ge[1]);
+}
+
+/* Element residual Re and (if Je) Jacobian dRe/dU + shift dRe/dUdot of triangle t, wall rotation applied. */
+static void Element(SweSolver s, PetscInt t, const PetscScalar *X, const PetscScalar *Xd, PetscInt idx[NE], PetscReal Re[NE], PetscReal *Je)
+{
+  const SweParams *p = &s->par;
+  const PetscInt  *v = &s->tri[3 * t];
+  PetscInt         node[6];
+  PetscReal        xv[3][2], gl[3][2], A, Ue[NE], Ud[NE], hv[3], gh[2] = {0, 0};
+  const PetscReal  g = p->g, nu = p->nu, sc = s->sc;
+  const PetscBool  adv_on = (PetscBool)(p->advection && !s->linearised);
+
+  for (PetscInt k = 0; k < 3; k++) {
+    xv[k][0] = s->xy[2 * v[k]];
+    xv[k][1] = s->xy[2 * v[k] + 1];
+    node[k]     = v[k];
+    node[3 + k] = s->nv + s->tedge[3 * t + k];
+    hv[k]       = s->depth[v[k]];
+  }
+  A        = 0.5 * ((xv[1][0] - xv[0][0]) * (xv[2][1] - xv[0][1]) - (xv[2][0] - xv[0][0]) * (xv[1][1] - xv[0][1]));
+  gl[0][0] = (xv[1][1] - xv[2][1]) / (2 * A);
+  gl[0][1] = (xv[2][0] - xv[1][0]) / (2 * A);
+  gl[1][0] = (xv[2][1] - xv[0][1]) / (2 * A);
+  gl[1][1] = (xv[0][0] - xv[2][0]) / (2 * A);
+  gl[2][0] = (xv[0][1] - xv[1][1]) / (2 * A);
+  gl[2][1] = (xv[1][0] - xv[0][0]) / (2 * A);
+  for (PetscInt k = 0; k < 3; k++) {
+    gh[0] += hv[k] * gl[k][0];
+    gh[1] += hv[k] * gl[k][1];
+  }
+  for (PetscInt a = 0; a < 6; a++)
+    for (PetscInt c = 0; c < 2; c++) idx[2 * a + c] = SweDofVel(s, node[a], c);
+  for (PetscInt k = 0; k < 3; k++) idx[12 + k] = SweDofEta(v[k]);
+  for (PetscInt i = 0; i < NE; i++) {
+    Ue[i] = X[idx[i]];
+    Ud[i] = Xd ? Xd[idx[i]] : 0;
+    Re[i] = 0;
+  }
+  if (Je) PetscArrayzero(Je, NE * NE);
+
+  for (PetscInt q = 0; q < 7; q++) {
+    const PetscReal *l = QL[q];
+    const PetscReal  W = QW[q] * A;
+    PetscReal        phi[6], dphi[6][2], u[2] = {0, 0}, du[2][2] = {{0, 0}, {0, 0}}, ud[2] = {0, 0}, eta = 0, ge[2] = {0, 0}, etad = 0, h = 0;
+    PetscReal        H, dHe, dHh, sp, k, dks, dkH, w[2], m[2], Fm[2] = {0, 0}, S = 0;
+
+    P2Basis(l, gl, phi, dphi);
+    for (PetscInt a = 0; a < 6; a++)
+      for (PetscInt c = 0; c < 2; c++) {
+        u[c] += Ue[2 * a + c] * phi[a];
+        ud[c] += Ud[2 * a + c] * phi[a];
+        du[c][0] += Ue[2 * a + c] * dphi[a][0];
+        du[c][1] += Ue[2 * a + c] * dphi[a][1];
+      }
+    for (PetscInt j = 0; j < 3; j++) {
+      eta += Ue[12 + j] * l[j];
+      etad += Ud[12 + j] * l[j];
+      ge[0] += Ue[12 + j] * gl[j][0];
+      ge[1] += Ue[12 + j] * gl[j][1];
+      h += hv[j] * l[j];
+    }
+    s->column(p, h, eta, &H, &dHe, &dHh);
+    if (s->linearised) {
+      s->friction(p, p->u_ref, H, &k, &dks, &dkH);
+      dks = 0;
+      sp  = p->u_ref;
+    } else {
+      sp = PetscSqrtReal(u[0] * u[0] + u[1] * u[1] + SPEED_EPS * SPEED_EPS);
+      s->friction(p, sp, H, &k, &dks, &dkH);
+    }
+    w[0] = s->tau[0] / (p->rho * H);
+    w[1] = s->tau[1] / (p->rho * H);
+    if (s->exact) {
+      PetscReal x = l[0] * xv[0][0] + l[1] * xv[1][0] + l[2] * xv[2][0], y = l[0] * xv[0][1] + l[1] * xv[1][1] + l[2] * xv[2][1];
+      ExactForcing(s, x, y, h, gh, Fm, &S);
+    }
+    for (PetscInt c = 0; c < 2; c++) {
+      PetscReal adv = adv_on ? u[0] * du[c][0] + u[1] * du[c][1] : 0;
+      PetscReal cor = p->coriolis ? (c == 0 ? -p->f * u[1] : p->f * u[0]) : 0;
+      m[c]          = (s->transient ? ud[c] : 0) + adv + g * ge[c] + cor + k * u[c] - w[c] - Fm[c];
+    }
+    for (PetscInt a = 0; a < 6; a++)
+      for (PetscInt c = 0; c < 2; c++) Re[2 * a + c] += W * (phi[a] * m[c] + nu * (dphi[a][0] * du[c][0] + dphi[a][1] * du[c][1]));
+    for (PetscInt j = 0; j < 3; j++) Re[12 + j] += W * sc * ((s->transient ? l[j] * etad : 0) - H * (gl[j][0] * u[0] + gl[j][1] * u[1]) - l[j] * S);
+
+    if (Je) {
+      const PetscReal shift = s->transient ? s->shift : 0;
+      for (PetscInt b = 0; b < 6; b++) {
+        PetscReal ugb = adv_on ? u[0] * dphi[b][0] + u[1] * dphi[b][1] : 0;
+        for (PetscInt c = 0; c < 2; c++)
+          for (PetscInt d = 0; d < 2; d++) {
+            PetscReal dm = (c == d ? (shift + k) * phi[b] + ugb : 0) + u[c] * dks * (u[d] / sp) * phi[b];
+            if (adv_on) dm += phi[b] * du[c][d];
+            if (p->coriolis) {
+              if (c == 0 && d == 1) dm -= p->f * phi[b];
+              if (c == 1 && d == 0) dm += p->f * phi[b];
+            }
+            for (PetscInt a = 0; a < 6; a++) Je[(2 * a + c) * NE + 2 * b + d] += W * (phi[a] * dm + (c == d ? nu * (dphi[a][0] * dphi[b][0] + dphi[a][1] * dphi[b][1]) : 0));
+          }
+        for (PetscInt d = 0; d < 2; d++)
+          for (PetscInt j = 0; j < 3; j++) Je[(12 + j) * NE + 2 * b + d] += -W * sc * gl[j][d] * H * phi[b];
+      }
+      for (PetscInt j = 0; j < 3; j++) {
+        for (PetscInt c = 0; c < 2; c++) {
+          PetscReal dmH = (u[c] * dkH + w[c] / H) * dHe * l[j];
+          for (PetscInt a = 0; a < 6; a++) Je[(2 * a + c) * NE + 12 + j] += W * phi[a] * (g * gl[j][c] + dmH);
+        }
+        for (PetscInt i = 0; i < 3; i++) Je[(12 + i) * NE + 12 + j] += W * sc * (shift * l[i] * l[j] - (gl[i][0] * u[0] + gl[i][1] * u[1]) * dHe * l[j]);
+      }
+    }
+  }
+
+  /* boundary edges of the triangle: prescribed elevation on the open ends (natural term of g grad eta),
+     outflow in the continuity equation; walls carry no flux (u.n = 0 is imposed on the momentum rows). */
+  for (PetscInt kk = 0; kk < 3; kk++) {
+    PetscInt tag;
+    if (s->nbr[3 * t + kk] >= 0) continue;
+    tag = s->ttag[3 * t + kk];
+    {
+      PetscInt  k1 = (kk + 1) % 3, k2 = (kk + 2) % 3;
+      PetscReal dx = xv[k2][0] - xv[k1][0], dy = xv[k2][1] - xv[k1][1], len = PetscSqrtReal(dx * dx + dy * dy), n[2];
+      n[0] = dy / len;
+      n[1] = -dx / len;
+      for (PetscInt q = 0; q < 3; q++) {
+        PetscReal l[3], phi[6], dphi[6][2], u[2] = {0, 0}, eta = 0, h = 0, H, dHe, dHh, W = GW[q] * len, un, x, y;
+        l[kk] = 0;
+        l[k1] = 1 - GS[q];
+        l[k2] = GS[q];
+        x     = l[0] * xv[0][0] + l[1] * xv[1][0] + l[2] * xv[2][0];
+        y     = l[0] * xv[0][1] + l[1] * xv[1][1] + l[2] * xv[2][1];
+        P2Basis(l, gl, phi, dphi);
+        for (PetscInt a = 0; a < 6; a++)
+          for (PetscInt c = 0; c < 2; c++) u[c] += Ue[2 * a + c] * phi[a];
+        for (PetscInt j = 0; j < 3; j++) {
+          eta += Ue[12 + j] * l[j];
+          h += hv[j] * l[j];
+        }
+        if (s->exact) {
+          /* boundary stress of the exact solution (the weak viscous term's natural condition is zero stress) */
+          PetscReal ue[2], gu[4], lap[2], ee, ge[2];
+          s->exact(x, y, s->exact_ctx, ue, gu, lap, &ee, ge);
+          for (PetscInt a = 0; a < 6; a++)
+            for (PetscInt c = 0; c < 2; c++) Re[2 * a + c] -= W * nu * (gu[2 * c] * n[0] + gu[2 * c + 1] * n[1]) * phi[a];
+          if (tag != BOGAZ_BC_WALL) {
+            for (PetscInt a = 0; a < 6; a++)
+              for (PetscInt c = 0; c < 2; c++) Re[2 * a + c] += W * g * ee * phi[a] * n[c];
+          }
+        }
+        if (tag == BOGAZ_BC_WALL) continue;
+        s->column(p, h, eta, &H, &dHe, &dHh);
+        un = u[0] * n[0] + u[1] * n[1];
+        {
+          PetscReal ebc = s->exact ? 0 : (tag == BOGAZ_BC_OPEN_NORTH ? s->eta_north : s->eta_south);
+          for (PetscInt a = 0; a < 6; a++)
+            for (PetscInt c = 0; c < 2; c++) Re[2 * a + c] += -W * g * (eta - ebc) * phi[a] * n[c];
+        }
+        if (adv_on) {
+          /* inflow from a sea at rest: the prescribed level is the total head, eta + |u|^2/(2g) = eta_bc
+             (Bernoulli up to the entrance); static level on outflow (exit loss). It also removes the
+             kinetic energy the advection term would inject through an inflow boundary. The inflow
+             indicator is smoothed over INFLOW_EPS so that the Jacobian is continuous. */
+          PetscReal th = PetscTanhReal(un / INFLOW_EPS), sin_ = 0.5 * (1 - th), dsin = -0.5 * (1 - th * th) / INFLOW_EPS, q2 = 0.5 * (u[0] * u[0] + u[1] * u[1]);
+          PetscReal head = sin_ * q2;
+          if (s->exact) {
+            /* manufactured solution: subtract the exact solution's own head term, keeping consistency */
+            PetscReal ue[2], gu[4], lap[2], ee, ge[2], the;
+            s->exact(x, y, s->exact_ctx, ue, gu, lap, &ee, ge);
+            the = PetscTanhReal((ue[0] * n[0] + ue[1] * n[1]) / INFLOW_EPS);
+            head -= 0.5 * (1 - the) * 0.5 * (ue[0] * ue[0] + ue[1] * ue[1]);
+          }
+          for (PetscInt a = 0; a < 6; a++)
+            for (PetscInt c = 0; c < 2; c++) Re[2 * a + c] += -W * head * phi[a] * n[c];
+          if (Je)
+            for (PetscInt b = 0; b < 6; b++)
+              for (PetscInt d = 0; d < 2; d++) {
+                PetscReal dq = (dsin * n[d] * q2 + sin_ * u[d]) * phi[b];
+                for (PetscInt a = 0; a < 6; a++)
+                  for (PetscInt c = 0; c < 2; c++) Je[(2 * a + c) * NE + 2 * b + d] += -W * dq * phi[a] * n[c];
+              }
+        }
+        for (PetscInt j = 0; j < 3; j++) Re[12 + j] += W * sc * l[j] * H * un;
+        if (Je) {
+          for (PetscInt j = 0; j < 3; j++) {
+            for (PetscInt a = 0; a < 6; a++)
+              for (PetscInt c = 0; c < 2; c++) Je[(2 * a + c) * NE + 12 + j] += -W * g * l[j] * phi[a] * n[c];
+            for (PetscInt b = 0; b < 6; b++)
+              for (PetscInt d = 0; d < 2; d++) Je[(12 + j) * NE + 2 * b + d] += W * sc * l[j] * H * phi[b] * n[d];
+            for (PetscInt i = 0; i < 3; i++) Je[(12 + j) * NE + 12 + i] += W * sc * l[j] * un * dHe * l[i];
+          }
+        }
+      }
+    }
+  }
+
+  /* wall nodes: the u-row holds the tangential momentum equation, the v-row the constraint (added globally) */
+  for (PetscInt a = 0; a < 6; a++) {
+    PetscInt ct = s->ctype[node[a]];
+    if (ct == SWE_FREE) continue;
+    if (ct == SWE_SLIP) {
+      PetscReal tx = -s->nrm[2 * node[a] + 1], ty = s->nrm[2 * node[a]];
+      Re[2 * a] = tx * Re[2 * a] + ty * Re[2 * a + 1];
+      if (Je)
+        for (PetscInt j = 0; j < NE; j++) Je[(2 * a) * NE + j] = tx * Je[(2 * a) * NE + j] + ty * Je[(2 * a + 1) * NE + j];
+    } else {
+      Re[2 * a] = 0;
+      if (Je) PetscArrayzero(&Je[(2 * a) * NE], NE);
+    }
+    Re[2 * a + 1] = 0;
+    if (Je) PetscArrayzero(&Je[(2 * a + 1) * NE], NE);
+  }
+}
+
+PetscErrorCode SweAssemble_Private(SweSolver s, Vec X, Vec Xdot, Vec F, Mat J)
+{
+  const PetscScalar *x, *xd = NULL;
+  PetscInt           idx[NE];
+  PetscReal          Re[NE], Je[NE * NE];
+
+  PetscFunctionBegin;
+  PetscCall(PetscLogEventBegin(J ? s->ev_jac : s->ev_res, 0, 0, 0, 0));
+  PetscCall(VecScatterBegin(s->toall, X, s->Uall, INSERT_VALUES, SCATTER_FORWARD));
+  PetscCall(VecScatterEnd(s->toall, X, s->Uall, INSERT_VALUES, SCATTER_FORWARD));
+  if (Xdot) {
+    PetscCall(VecScatterBegin(s->toall, Xdot, s->Udotall, INSERT_VALUES, SCATTER_FORWARD));
+    PetscCall(VecScatterEnd(s->toall, Xdot, s->Udotall, INSERT_VALUES, SCATTER_FORWARD));
+    PetscCall(VecGetArrayRead(s->Udotall, &xd));
+  }
+  PetscCall(VecGetArrayRead(s->Uall, &x));
+  if (F) PetscCall(VecZeroEntries(F));
+  if (J) PetscCall(MatZeroEntries(J));
+  for (PetscInt t = s->tstart; t < s->tend; t++) {
+    Element(s, t, x, xd, idx, Re, J ? Je : NULL);
+    if (F) PetscCall(VecSetValues(F, NE, idx, Re, ADD_VALUES));
+    if (J) PetscCall(MatSetValues(J, NE, idx, NE, idx, Je, ADD_VALUES));
+  }
+  /* wall constraints u.n = 0 (slip) or u = 0 (sharp corners), on the rank owning the row */
+  for (PetscInt pn = 0; pn < s->np; pn++) {
+    PetscInt ct = s->ctype[pn], r0 = SweDofVel(s, pn, 0), r1 = SweDofVel(s, pn, 1);
+    if (ct == SWE_FREE) continue;
+    if (ct == SWE_SLIP) {
+      if (r1 < s->rstart || r1 >= s->rend) continue;
+      {
+        PetscReal nx = s->nrm[2 * pn], ny = s->nrm[2 * pn + 1], val = s->scon * (nx * x[r0] + ny * x[r1]), jv[2] = {s->scon * nx, s->scon * ny};
+        PetscInt  cols[2] = {r0, r1};
+        if (F) PetscCall(VecSetValue(F, r1, val, ADD_VALUES));
+        if (J) PetscCall(MatSetValues(J, 1, &r1, 2, cols, jv, ADD_VALUES));
+      }
+    } else {
+      PetscInt rr[2] = {r0, r1};
+      for (PetscInt c = 0; c < 2; c++) {
+        if (rr[c] < s->rstart || rr[c] >= s->rend) continue;
+        if (F) PetscCall(VecSetValue(F, rr[c], s->scon * x[rr[c]], ADD_VALUES));
+        if (J) PetscCall(MatSetValue(J, rr[c], rr[c], s->scon, ADD_VALUES));
+      }
+    }
+  }
+  PetscCall(VecRestoreArrayRead(s->Uall, &x));
+  if (xd) PetscCall(VecRestoreArrayRead(s->Udotall, &xd));
+  if (F) {
+    PetscCall(VecAssemblyBegin(F));
+    PetscCall(VecAssemblyEnd(F));
+  }
+  if (J) {
+    PetscCall(MatAssemblyBegin(J, MAT_FINAL_ASSEMBLY));
+    PetscCall(MatAssemblyEnd(J, MAT_FINAL_ASSEMBLY));
+  }
+  PetscCall(PetscLogEventEnd(J ? s->ev_jac : s->ev_res, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}

@@ -1,0 +1,167 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* bogaz solver module: depth-averaged shallow-water currents (P2-P1 Taylor-Hood, slip walls) and scenario files. */
+#ifndef BOGAZ_SOLVER_H
+#define BOGAZ_SOLVER_H
+
+#include "bogaz_mesh.h"
+
+#include <petscsnes.h>
+#include <petscts.h>
+
+#if defined(__cplusplus)
+extern "C" {
+#endif
+
+/* ------------------------------------------------------------------------------------- */
+/* Parameters (SI units). Defaults and their physical grounds are in solver/FORMAT.md.    */
+/* ------------------------------------------------------------------------------------- */
+typedef struct {
+  PetscReal g;               /* gravity, m/s^2 */
+  PetscReal rho;             /* water density, kg/m^3 */
+  PetscReal nu;              /* eddy viscosity, m^2/s */
+  PetscReal cf;              /* quadratic drag coefficient (friction "quadratic") */
+  PetscReal manning_n;       /* Manning n, s/m^(1/3) (friction "manning") */
+  PetscReal linear_drag;     /* linear drag velocity r, m/s: bottom stress/rho = r u (friction "linear") */
+  PetscBool coriolis;        /* include f k x u */
+  PetscReal f;               /* Coriolis parameter, 1/s */
+  PetscReal upper_thickness; /* thickness of the moving layer, m (column "upper-layer") */
+  PetscReal h_min;           /* smallest water column used in the equations, m */
+  PetscReal rho_air;         /* air density, kg/m^3 */
+  PetscReal wind_cd;         /* wind drag coefficient */
+  PetscReal u_ref;           /* speed of the linearised friction in the start-up solve, m/s */
+  PetscBool advection;       /* include (u.grad)u */
+  char      friction[64];    /* "quadratic", "manning", "linear", "none" */
+  char      column[64];      /* "full" (H = h + eta), "still" (H = h), "upper-layer" (H = min(h, h1) + eta) */
+  char      discretisation[64]; /* "p2p1" */
+} SweParams;
+
+/* Defaults: see FORMAT.md ("Parameters"). Not collective. */
+PetscErrorCode SweParamsDefault(SweParams *p);
+
+/* Manufactured solution used by verification: exact fields at (x, y). grad_u = {du/dx, du/dy, dv/dx, dv/dy};
+   lap_u = Laplacian of (u, v). The depth stays the mesh's (give the mesh a P1-exact depth). */
+typedef void (*SweExactFn)(PetscReal x, PetscReal y, void *ctx, PetscReal u[2], PetscReal grad_u[4], PetscReal lap_u[2],
+                           PetscReal *eta, PetscReal grad_eta[2]);
+
+/* ------------------------------------------------------------------------------------- */
+/* The solver object                                                                      */
+/* ------------------------------------------------------------------------------------- */
+typedef struct _p_SweSolver *SweSolver;
+
+/* Create a solver on a mesh with a depth (the mesh must outlive the solver). Collective. */
+PetscErrorCode SweSolverCreate(MPI_Comm comm, BogazMesh mesh, SweSolver *s);
+PetscErrorCode SweSolverDestroy(SweSolver *s);
+/* Parameters: set before SetFromOptions/SetUp. */
+PetscErrorCode SweSolverSetParams(SweSolver s, const SweParams *p);
+PetscErrorCode SweSolverGetParams(SweSolver s, const SweParams **p);
+/* Options with prefix -swe_ (see -help); also SNES/KSP/PC options without prefix. Collective. */
+PetscErrorCode SweSolverSetFromOptions(SweSolver s);
+/* Degrees of freedom, wall constraints, matrix pattern, SNES. Collective. */
+PetscErrorCode SweSolverSetUp(SweSolver s);
+
+/* Forcing. Elevations (m) at the open ends (Black Sea end = open-north); delta_eta = north - south. */
+PetscErrorCode SweSolverSetOpenElevation(SweSolver s, PetscReal eta_north, PetscReal eta_south);
+/* Wind speed (m/s, 10 m) blowing from the direction from_deg (degrees clockwise from grid north). */
+PetscErrorCode SweSolverSetWind(SweSolver s, PetscReal speed, PetscReal from_deg);
+/* Manufactured solution: adds its body force, its continuity source and its boundary stress, and
+   prescribes its elevation on the open ends. NULL switches it off. */
+PetscErrorCode SweSolverSetExact(SweSolver s, SweExactFn fn, void *ctx);
+
+typedef enum { SWE_GUESS_CURRENT = 0, SWE_GUESS_LINEAR = 1, SWE_GUESS_ZERO = 2 } SweGuess;
+/* Steady state by Newton from the current state (SWE_GUESS_CURRENT), from a linearised-friction
+   start-up solve (SWE_GUESS_LINEAR) or from rest. Returns converged = PETSC_FALSE (state restored to the
+   initial guess) if Newton fails; errors only for real errors. Collective. */
+PetscErrorCode SweSolverSolveSteady(SweSolver s, SweGuess guess, PetscBool *converged);
+/* Outcome of the last steady solve: Newton iterations, final and initial residual 2-norms,
+   linear solves (factorisations). */
+PetscErrorCode SweSolverGetSolveInfo(SweSolver s, PetscInt *its, PetscReal *fnorm, PetscReal *fnorm0, PetscInt *nlu);
+/* Residual norms of every Newton iteration of the last solve (borrowed, length n). */
+PetscErrorCode SweSolverGetResidualHistory(SweSolver s, PetscInt *n, const PetscReal **hist);
+
+/* Copy of the state on every rank: nodal u, v, eta (nv each) and edge-midpoint u, v (ne each); any may be NULL. */
+PetscErrorCode SweSolverGetFields(SweSolver s, PetscReal u[], PetscReal v[], PetscReal eta[], PetscReal u_edge[],
+                                  PetscReal v_edge[]);
+/* Set the state from such fields (all given). Collective. */
+PetscErrorCode SweSolverSetFields(SweSolver s, const PetscReal u[], const PetscReal v[], const PetscReal eta[],
+                                  const PetscReal u_edge[], const PetscReal v_edge[]);
+/* Global state vector (borrowed) and the number of unknowns. */
+PetscErrorCode SweSolverGetState(SweSolver s, Vec *U);
+PetscErrorCode SweSolverGetSizes(SweSolver s, PetscInt *ndof, PetscInt *nnz);
+
+/* Volume flux (m^3/s) across a line cutting the domain between the open ends, positive from the
+   open-north side to the open-south side. Residual-consistent: the integral of grad(chi).(H u) with
+   chi the P1 function equal to 1 on the vertices south of the line, so that at a converged steady
+   state it equals the outflow through the open-south boundary for every line. Errors if the line
+   does not separate the open ends. Collective. */
+PetscErrorCode SweSolverComputeLineFlux(SweSolver s, PetscInt n, const PetscReal xy[], PetscReal *flux);
+/* Outflow (m^3/s) through the boundary edges with a tag. */
+PetscErrorCode SweSolverComputeBoundaryFlux(SweSolver s, PetscInt tag, PetscReal *flux);
+
+/* Diagnostics of the current state for output: north-going marker at the nodes (1 where the velocity
+   component along the local south-to-north centreline direction exceeds north_eps m/s), and per
+   region (mesh triangle_region) peak and area-mean speed (m/s) and area share of north-going current.
+   centreline: n points south to north. Arrays: north[nv], peak/mean/share[nregion]. Collective. */
+PetscErrorCode SweSolverComputeDiagnostics(SweSolver s, PetscInt ncl, const PetscReal centreline[], PetscReal north_eps,
+                                           PetscReal north[], PetscReal peak[], PetscReal mean[], PetscReal share[]);
+/* Largest speed over the P2 nodes (m/s). */
+PetscErrorCode SweSolverGetPeakSpeed(SweSolver s, PetscReal *peak);
+
+/* ------------------------------------------------------------------------------------- */
+/* Transient events (PETSc TS with the same spatial operator)                              */
+/* ------------------------------------------------------------------------------------- */
+/* An event: piecewise-linear delta_eta(t), wind speed(t) and direction(t); see FORMAT.md. */
+typedef struct {
+  char       name[64];
+  PetscInt   n;           /* rows */
+  PetscReal *t, *deta, *wind, *wind_from; /* s, m, m/s, deg */
+  PetscReal  eta_south;   /* Marmara-end elevation the delta is added to, m */
+  PetscReal  dt;          /* time step, s */
+  PetscReal  output_every; /* output interval, s */
+} SweEvent;
+
+/* Read an event file; errors name the file, the line and the problem. Collective (every rank reads). */
+PetscErrorCode SweEventLoad(MPI_Comm comm, const char path[], SweEvent **ev);
+PetscErrorCode SweEventDestroy(SweEvent **ev);
+/* Forcing at time t (linear interpolation, constant outside the rows). */
+void SweEventEvaluate(const SweEvent *ev, PetscReal t, PetscReal *deta, PetscReal *wind, PetscReal *wind_from);
+
+/* Called at every output time of a transient run with the state set in the solver. */
+typedef PetscErrorCode (*SweOutputFn)(SweSolver s, PetscInt k, PetscReal t, void *ctx);
+/* March from the current state over the event's time span with TS (default BDF2, fixed step dt;
+   -ts_* options apply), calling out at t0 and every output_every seconds. Collective. */
+PetscErrorCode SweSolverSolveTransient(SweSolver s, const SweEvent *ev, SweOutputFn out, void *ctx);
+/* March in time with constant forcing until the relative change per step falls below tol (or tmax);
+   returns steps, time reached and linear solves. For the steady-versus-transient benchmark. */
+PetscErrorCode SweSolverMarchToSteady(SweSolver s, PetscReal dt, PetscReal tmax, PetscReal tol, PetscInt *steps,
+                                      PetscReal *t, PetscInt *nlu);
+
+/* ------------------------------------------------------------------------------------- */
+/* Scenario files (format "bogaz-scenario" v1, see solver/FORMAT.md)                       */
+/* ------------------------------------------------------------------------------------- */
+#define BOGAZ_SCENARIO_FORMAT_VERSION 1
+
+typedef struct _p_SweScenarioWriter *SweScenarioWriter;
+/* Writer of one scenario file: every added scenario is committed atomically (the whole file is
+   rewritten to a temporary and renamed), so an interrupted run keeps the completed scenarios and a
+   run that completes none leaves an existing file untouched. stations: lines across the strait for
+   station_flux_m3s (may be 0); centreline (south to north) for north_going. Collective; rank 0 writes. */
+PetscErrorCode SweScenarioWriterCreate(MPI_Comm comm, const char path[], BogazMesh mesh, PetscInt nstation,
+                                       const BogazLine stations[], PetscInt ncl, const PetscReal centreline[],
+                                       SweScenarioWriter *w);
+PetscErrorCode SweScenarioWriterDestroy(SweScenarioWriter *w);
+/* Steady scenario name for delta_eta: "deta_+0.350". */
+PetscErrorCode SweScenarioName(PetscReal delta_eta, char name[], size_t len);
+/* Add the solver's current state as a steady scenario (kind "steady"), with wind and solve info. */
+PetscErrorCode SweScenarioWriterAddSteady(SweScenarioWriter w, SweSolver s, const char name[], PetscReal seconds);
+/* Transient scenarios: begin, add time levels (the solver's state at time t), end (commits). */
+PetscErrorCode SweScenarioWriterBeginTransient(SweScenarioWriter w, SweSolver s, const char name[], const SweEvent *ev);
+PetscErrorCode SweScenarioWriterAddTimeLevel(SweScenarioWriter w, SweSolver s, PetscReal t);
+PetscErrorCode SweScenarioWriterEndTransient(SweScenarioWriter w, PetscReal seconds);
+/* Station fluxes and region figures of the last added scenario or time level (borrowed). */
+PetscErrorCode SweScenarioWriterGetLast(SweScenarioWriter w, PetscInt *nstation, const PetscReal **flux, PetscInt *nregion,
+                                        const PetscReal **peak, const PetscReal **mean, const PetscReal **share);
+
+#if defined(__cplusplus)
+}
+#endif
+#endif

@@ -1,0 +1,286 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Transient events: the event file reader and time marching with PETSc TS on the steady solver's spatial operator. */
+#include "solver_impl.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static PetscErrorCode Number(const char *path, int line, const char *tok, PetscReal *v)
+{
+  char *end;
+
+  PetscFunctionBegin;
+  errno = 0;
+  *v    = strtod(tok, &end);
+  PetscCheck(end != tok && *end == 0 && errno == 0 && !PetscIsInfOrNanReal(*v), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s:%d: '%s' is not a finite number", path, line, tok);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweEventLoad(MPI_Comm comm, const char path[], SweEvent **event)
+{
+  FILE     *fp;
+  char      buf[1024];
+  int       line = 0;
+  SweEvent *ev;
+  PetscInt  cap  = 0;
+
+  PetscFunctionBegin;
+  (void)comm;
+  *event = NULL;
+  fp     = fopen(path, "r");
+  PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot open event file %s: %s", path, strerror(errno));
+  PetscCall(PetscNew(&ev));
+  PetscCall(PetscStrncpy(ev->name, "event", sizeof(ev->name)));
+  ev->dt           = 300;
+  ev->output_every = 1800;
+  while (fgets(buf, sizeof(buf), fp)) {
+    char     *tok[8], *save = NULL, *c;
+    int       nt = 0;
+    PetscReal r[4];
+    line++;
+    if ((c = strchr(buf, '#'))) *c = 0;
+    for (char *t = strtok_r(buf, " \t\r\n,", &save); t && nt < 8; t = strtok_r(NULL, " \t\r\n,", &save)) tok[nt++] = t;
+    if (!nt) continue;
+    if (isalpha((unsigned char)tok[0][0])) {
+      PetscCheck(nt == 2, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s:%d: a key line is 'key value'", path, line);
+      if (!strcmp(tok[0], "name")) PetscCall(PetscStrncpy(ev->name, tok[1], sizeof(ev->name)));
+      else if (!strcmp(tok[0], "time_step_s")) PetscCall(Number(path, line, tok[1], &ev->dt));
+      else if (!strcmp(tok[0], "output_every_s")) PetscCall(Number(path, line, tok[1], &ev->output_every));
+      else if (!strcmp(tok[0], "eta_south_m")) PetscCall(Number(path, line, tok[1], &ev->eta_south));
+      else SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s:%d: unknown key '%s' (name, time_step_s, output_every_s, eta_south_m)", path, line, tok[0]);
+      continue;
+    }
+    PetscCheck(nt == 2 || nt == 4, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s:%d: a row is 'time_s delta_eta_m [wind_speed_ms wind_from_deg]', got %d values", path, line, nt);
+    r[2] = r[3] = 0;
+    for (int k = 0; k < nt; k++) PetscCall(Number(path, line, tok[k], &r[k]));
+    PetscCheck(PetscAbsReal(r[1]) <= 2, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s:%d: delta eta %g m is outside [-2, 2] m", path, line, (double)r[1]);
+    PetscCheck(r[2] >= 0 && r[2] <= 60, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s:%d: wind speed %g m/s is outside [0, 60] m/s", path, line, (double)r[2]);
+    PetscCheck(ev->n == 0 || r[0] > ev->t[ev->n - 1], PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s:%d: times must increase (%g s after %g s)", path, line, (double)r[0], ev->n ? (double)ev->t[ev->n - 1] : 0.0);
+    if (ev->n == cap) {
+      PetscReal *t, *d, *w, *f;
+      cap = 2 * cap + 16;
+      PetscCall(PetscMalloc4(cap, &t, cap, &d, cap, &w, cap, &f));
+      if (ev->n) {
+        PetscCall(PetscArraycpy(t, ev->t, ev->n));
+        PetscCall(PetscArraycpy(d, ev->deta, ev->n));
+        PetscCall(PetscArraycpy(w, ev->wind, ev->n));
+        PetscCall(PetscArraycpy(f, ev->wind_from, ev->n));
+      }
+      PetscCall(PetscFree4(ev->t, ev->deta, ev->wind, ev->wind_from));
+      ev->t = t; ev->deta = d; ev->wind = w; ev->wind_from = f;
+    }
+    ev->t[ev->n]         = r[0];
+    ev->deta[ev->n]      = r[1];
+    ev->wind[ev->n]      = r[2];
+    ev->wind_from[ev->n] = r[3];
+    ev->n++;
+  }
+  fclose(fp);
+  if (ev->n < 2 || !(ev->dt > 0) || !(ev->output_every > 0)) {
+    PetscInt n = ev->n;
+    PetscCall(SweEventDestroy(&ev));
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: an event needs at least 2 rows (has %" PetscInt_FMT ") and positive time_step_s and output_every_s", path, n);
+  }
+  *event = ev;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweEventDestroy(SweEvent **ev)
+{
+  PetscFunctionBegin;
+  if (!ev || !*ev) PetscFunctionReturn(0);
+  PetscCall(PetscFree4((*ev)->t, (*ev)->deta, (*ev)->wind, (*ev)->wind_from));
+  PetscCall(PetscFree(*ev));
+  PetscFunctionReturn(0);
+}
+
+void SweEventEvaluate(const SweEvent *ev, PetscReal t, PetscReal *deta, PetscReal *wind, PetscReal *from)
+{
+  PetscInt k = 0;
+  if (t <= ev->t[0]) k = 0;
+  else if (t >= ev->t[ev->n - 1]) k = ev->n - 2;
+  else
+    while (k + 2 < ev->n && ev->t[k + 1] < t) k++;
+  {
+    PetscReal a = PetscClipInterval((t - ev->t[k]) / (ev->t[k + 1] - ev->t[k]), 0, 1), d = ev->wind_from[k + 1] - ev->wind_from[k];
+    /* directions interpolate the short way round */
+    if (d > 180) d -= 360;
+    if (d < -180) d += 360;
+    *deta = (1 - a) * ev->deta[k] + a * ev->deta[k + 1];
+    *wind = (1 - a) * ev->wind[k] + a * ev->wind[k + 1];
+    *from = ev->wind_from[k] + a * d;
+  }
+}
+
+typedef struct {
+  SweSolver       s;
+  const SweEvent *ev;
+  SweOutputFn     out;
+  void           *ctx;
+  PetscReal       next, tol, change;
+  PetscInt        k;
+  Vec             prev;
+} TSCtx;
+
+static PetscErrorCode Forcing(TSCtx *c, PetscReal t)
+{
+  PetscFunctionBegin;
+  if (c->ev) {
+    PetscReal d, w, f;
+    SweEventEvaluate(c->ev, t, &d, &w, &f);
+    PetscCall(SweSolverSetOpenElevation(c->s, c->ev->eta_south + d, c->ev->eta_south));
+    PetscCall(SweSolverSetWind(c->s, w, f));
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode IFunction(TS ts, PetscReal t, Vec U, Vec Udot, Vec F, void *ctx)
+{
+  TSCtx *c = (TSCtx *)ctx;
+
+  PetscFunctionBegin;
+  (void)ts;
+  PetscCall(Forcing(c, t));
+  c->s->transient = PETSC_TRUE;
+  PetscCall(SweAssemble_Private(c->s, U, Udot, F, NULL));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode IJacobian(TS ts, PetscReal t, Vec U, Vec Udot, PetscReal shift, Mat J, Mat P, void *ctx)
+{
+  TSCtx *c = (TSCtx *)ctx;
+
+  PetscFunctionBegin;
+  (void)ts;
+  (void)Udot;
+  (void)J;
+  PetscCall(Forcing(c, t));
+  c->s->transient = PETSC_TRUE;
+  c->s->shift     = shift;
+  PetscCall(SweAssemble_Private(c->s, U, NULL, NULL, P));
+  c->s->nlu++;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode OutputMonitor(TS ts, PetscInt step, PetscReal t, Vec U, void *ctx)
+{
+  TSCtx *c = (TSCtx *)ctx;
+
+  PetscFunctionBegin;
+  (void)ts;
+  (void)step;
+  if (!c->out || t < c->next - 1e-6 * c->ev->dt) PetscFunctionReturn(0);
+  PetscCall(VecCopy(U, c->s->U));
+  PetscCall(Forcing(c, t));
+  PetscCall(c->out(c->s, c->k++, t, c->ctx));
+  while (c->next <= t + 1e-6 * c->ev->dt) c->next += c->ev->output_every;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode SteadyMonitor(TS ts, PetscInt step, PetscReal t, Vec U, void *ctx)
+{
+  TSCtx    *c = (TSCtx *)ctx;
+  PetscReal d, n;
+
+  PetscFunctionBegin;
+  (void)t;
+  if (step > 0) {
+    PetscCall(VecAXPY(c->prev, -1, U));
+    PetscCall(VecNorm(c->prev, NORM_INFINITY, &d));
+    PetscCall(VecNorm(U, NORM_INFINITY, &n));
+    c->change = d / PetscMax(n, PETSC_SMALL);
+    if (c->change < c->tol) PetscCall(TSSetConvergedReason(ts, TS_CONVERGED_USER));
+  }
+  PetscCall(VecCopy(U, c->prev));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode CreateTS(SweSolver s, TSCtx *c, PetscReal dt, PetscReal t0, PetscReal t1, TS *ts)
+{
+  SNES snes;
+  KSP  ksp;
+  PC   pc;
+
+  PetscFunctionBegin;
+  PetscCall(TSCreate(s->comm, ts));
+  PetscCall(TSSetType(*ts, TSBDF));
+  PetscCall(TSSetIFunction(*ts, s->F, IFunction, c));
+  PetscCall(TSSetIJacobian(*ts, s->J, s->J, IJacobian, c));
+  PetscCall(TSSetTime(*ts, t0));
+  PetscCall(TSSetMaxTime(*ts, t1));
+  PetscCall(TSSetTimeStep(*ts, dt));
+  PetscCall(TSSetMaxSteps(*ts, 1000000));
+  PetscCall(TSSetExactFinalTime(*ts, TS_EXACTFINALTIME_MATCHSTEP));
+  {
+    TSAdapt adapt;
+    PetscCall(TSGetAdapt(*ts, &adapt));
+    PetscCall(TSAdaptSetType(adapt, TSADAPTNONE));
+  }
+  PetscCall(TSGetSNES(*ts, &snes));
+  PetscCall(SNESSetTolerances(snes, 1e-12, 1e-8, 0, 20, PETSC_DEFAULT));
+  PetscCall(SNESGetKSP(snes, &ksp));
+  PetscCall(KSPSetType(ksp, KSPPREONLY));
+  PetscCall(KSPGetPC(ksp, &pc));
+  PetscCall(PCSetType(pc, PCLU));
+  PetscCall(PCFactorSetMatSolverType(pc, s->size == 1 ? MATSOLVERUMFPACK : MATSOLVERMUMPS));
+  PetscCall(TSSetFromOptions(*ts));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweSolverSolveTransient(SweSolver s, const SweEvent *ev, SweOutputFn out, void *ctx)
+{
+  TS    ts;
+  TSCtx c = {s, ev, out, ctx, 0, 0, 0, 0, NULL};
+  Vec   X;
+
+  PetscFunctionBegin;
+  PetscCall(SweSolverSetUp(s));
+  c.next = ev->t[0];
+  s->nlu = 0;
+  PetscCall(CreateTS(s, &c, ev->dt, ev->t[0], ev->t[ev->n - 1], &ts));
+  PetscCall(TSMonitorSet(ts, OutputMonitor, &c, NULL));
+  PetscCall(VecDuplicate(s->U, &X));
+  PetscCall(VecCopy(s->U, X));
+  PetscCall(TSSolve(ts, X));
+  {
+    TSConvergedReason r;
+    PetscReal         t;
+    PetscCall(TSGetConvergedReason(ts, &r));
+    PetscCall(TSGetTime(ts, &t));
+    PetscCheck(r >= 0, s->comm, PETSC_ERR_NOT_CONVERGED, "time marching failed at t = %g s (%s)", (double)t, TSConvergedReasons[r]);
+  }
+  PetscCall(VecCopy(X, s->U));
+  PetscCall(VecDestroy(&X));
+  PetscCall(TSDestroy(&ts));
+  s->transient = PETSC_FALSE;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweSolverMarchToSteady(SweSolver s, PetscReal dt, PetscReal tmax, PetscReal tol, PetscInt *steps, PetscReal *t, PetscInt *nlu)
+{
+  TS    ts;
+  TSCtx c = {s, NULL, NULL, NULL, 0, tol, 1, 0, NULL};
+  Vec   X;
+
+  PetscFunctionBegin;
+  PetscCall(SweSolverSetUp(s));
+  s->nlu = 0;
+  PetscCall(VecDuplicate(s->U, &c.prev));
+  PetscCall(CreateTS(s, &c, dt, 0, tmax, &ts));
+  PetscCall(TSMonitorSet(ts, SteadyMonitor, &c, NULL));
+  PetscCall(VecDuplicate(s->U, &X));
+  PetscCall(VecCopy(s->U, X));
+  PetscCall(TSSolve(ts, X));
+  PetscCall(TSGetStepNumber(ts, steps));
+  PetscCall(TSGetTime(ts, t));
+  PetscCall(VecCopy(X, s->U));
+  *nlu = s->nlu;
+  PetscCall(VecDestroy(&X));
+  PetscCall(VecDestroy(&c.prev));
+  PetscCall(TSDestroy(&ts));
+  s->transient = PETSC_FALSE;
+  PetscFunctionReturn(0);
+}

@@ -1,0 +1,658 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* SweSolver: parameters, registries (friction laws, water columns, discretisations), set-up and steady Newton solves. */
+#include "solver_impl.h"
+
+#include <string.h>
+
+static PetscFunctionList SweFrictionList = NULL, SweColumnList = NULL, SweDiscList = NULL;
+static PetscBool         SweRegistered   = PETSC_FALSE;
+
+/* ------------------------------------------------------------ friction laws: stress/(rho H) = k u */
+
+static void FrictionQuadratic(const SweParams *p, PetscReal s, PetscReal H, PetscReal *k, PetscReal *dks, PetscReal *dkH)
+{
+  *k   = p->cf * s / H;
+  *dks = p->cf / H;
+  *dkH = -*k / H;
+}
+/* Manning: c_f = g n^2 / H^(1/3) */
+static void FrictionManning(const SweParams *p, PetscReal s, PetscReal H, PetscReal *k, PetscReal *dks, PetscReal *dkH)
+{
+  PetscReal c = p->g * p->manning_n * p->manning_n / PetscPowReal(H, 4.0 / 3.0);
+  *k          = c * s;
+  *dks        = c;
+  *dkH        = -4.0 / 3.0 * *k / H;
+}
+static void FrictionLinear(const SweParams *p, PetscReal s, PetscReal H, PetscReal *k, PetscReal *dks, PetscReal *dkH)
+{
+  (void)s;
+  *k   = p->linear_drag / H;
+  *dks = 0;
+  *dkH = -*k / H;
+}
+static void FrictionNone(const SweParams *p, PetscReal s, PetscReal H, PetscReal *k, PetscReal *dks, PetscReal *dkH)
+{
+  (void)p;
+  (void)s;
+  (void)H;
+  *k = *dks = *dkH = 0;
+}
+
+/* ------------------------------------------------------------ water columns */
+
+static void Clip(const SweParams *p, PetscReal *H, PetscReal *dHe, PetscReal *dHh)
+{
+  if (*H < p->h_min) {
+    *H   = p->h_min;
+    *dHe = *dHh = 0;
+  }
+}
+static void ColumnFull(const SweParams *p, PetscReal h, PetscReal eta, PetscReal *H, PetscReal *dHe, PetscReal *dHh)
+{
+  *H   = h + eta;
+  *dHe = 1;
+  *dHh = 1;
+  Clip(p, H, dHe, dHh);
+}
+static void ColumnStill(const SweParams *p, PetscReal h, PetscReal eta, PetscReal *H, PetscReal *dHe, PetscReal *dHh)
+{
+  (void)eta;
+  *H   = h;
+  *dHe = 0;
+  *dHh = 1;
+  Clip(p, H, dHe, dHh);
+}
+/* 1.5-layer reduction: only the upper layer (thickness h1, or the whole column where shallower) moves;
+   the friction is then the stress at the base of that layer. */
+static void ColumnUpper(const SweParams *p, PetscReal h, PetscReal eta, PetscReal *H, PetscReal *dHe, PetscReal *dHh)
+{
+  *H   = PetscMin(h, p->upper_thickness) + eta;
+  *dHe = 1;
+  *dHh = h < p->upper_thickness ? 1 : 0;
+  Clip(p, H, dHe, dHh);
+}
+
+PetscErrorCode SweRegisterAll_Private(void)
+{
+  PetscFunctionBegin;
+  if (SweRegistered) PetscFunctionReturn(0);
+  SweRegistered = PETSC_TRUE;
+  PetscCall(PetscFunctionListAdd(&SweFrictionList, "quadratic", FrictionQuadratic));
+  PetscCall(PetscFunctionListAdd(&SweFrictionList, "manning", FrictionManning));
+  PetscCall(PetscFunctionListAdd(&SweFrictionList, "linear", FrictionLinear));
+  PetscCall(PetscFunctionListAdd(&SweFrictionList, "none", FrictionNone));
+  PetscCall(PetscFunctionListAdd(&SweColumnList, "full", ColumnFull));
+  PetscCall(PetscFunctionListAdd(&SweColumnList, "still", ColumnStill));
+  PetscCall(PetscFunctionListAdd(&SweColumnList, "upper-layer", ColumnUpper));
+  PetscCall(PetscFunctionListAdd(&SweDiscList, "p2p1", SweDiscSetUp_P2P1));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweGetFriction_Private(const char name[], SweFrictionFn *fn)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFunctionListFind(SweFrictionList, name, fn));
+  PetscCheck(*fn, PETSC_COMM_SELF, PETSC_ERR_ARG_UNKNOWN_TYPE, "unknown friction law '%s' (quadratic, manning, linear, none)", name);
+  PetscFunctionReturn(0);
+}
+PetscErrorCode SweGetColumn_Private(const char name[], SweColumnFn *fn)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFunctionListFind(SweColumnList, name, fn));
+  PetscCheck(*fn, PETSC_COMM_SELF, PETSC_ERR_ARG_UNKNOWN_TYPE, "unknown water column '%s' (full, still, upper-layer)", name);
+  PetscFunctionReturn(0);
+}
+PetscErrorCode SweGetDisc_Private(const char name[], SweDiscSetUpFn *fn)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFunctionListFind(SweDiscList, name, fn));
+  PetscCheck(*fn, PETSC_COMM_SELF, PETSC_ERR_ARG_UNKNOWN_TYPE, "unknown discretisation '%s' (p2p1)", name);
+  PetscFunctionReturn(0);
+}
+
+/* ------------------------------------------------------------ parameters */
+
+PetscErrorCode SweParamsDefault(SweParams *p)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscMemzero(p, sizeof(*p)));
+  p->g               = 9.81;
+  p->rho             = 1012; /* Black Sea surface water, S ~ 18 */
+  p->nu              = 10;   /* eddy viscosity keeping the 40 m mesh Peclet number U h/(2 nu) ~ 2 */
+  p->cf              = 2.5e-3;
+  p->manning_n       = 0.025;
+  p->linear_drag     = 1e-3;
+  p->coriolis        = PETSC_TRUE;
+  p->f               = 2 * 7.2921e-5 * PetscSinReal(41.1 * PETSC_PI / 180); /* 41.1 N */
+  p->upper_thickness = 15;
+  p->h_min           = 0.5;
+  p->rho_air         = 1.225;
+  p->wind_cd         = 1.3e-3;
+  p->u_ref           = 1.0;
+  p->advection       = PETSC_TRUE;
+  PetscCall(PetscStrncpy(p->friction, "quadratic", sizeof(p->friction)));
+  PetscCall(PetscStrncpy(p->column, "upper-layer", sizeof(p->column)));
+  PetscCall(PetscStrncpy(p->discretisation, "p2p1", sizeof(p->discretisation)));
+  PetscFunctionReturn(0);
+}
+
+/* ------------------------------------------------------------ lifecycle */
+
+PetscErrorCode SweSolverCreate(MPI_Comm comm, BogazMesh mesh, SweSolver *s)
+{
+  SweSolver S;
+
+  PetscFunctionBegin;
+  PetscCall(SweRegisterAll_Private());
+  PetscCall(PetscNew(&S));
+  S->comm = comm;
+  S->mesh = mesh;
+  PetscCallMPI(MPI_Comm_rank(comm, &S->rank));
+  PetscCallMPI(MPI_Comm_size(comm, &S->size));
+  PetscCall(SweParamsDefault(&S->par));
+  S->rtol_ref = 1e-10;
+  PetscCall(PetscLogEventRegister("SweResidual", PETSC_OBJECT_CLASSID, &S->ev_res));
+  PetscCall(PetscLogEventRegister("SweJacobian", PETSC_OBJECT_CLASSID, &S->ev_jac));
+  *s = S;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweSolverDestroy(SweSolver *s)
+{
+  PetscFunctionBegin;
+  if (!s || !*s) PetscFunctionReturn(0);
+  PetscCall(PetscFree((*s)->ttag));
+  PetscCall(PetscFree2((*s)->ctype, (*s)->nrm));
+  PetscCall(VecDestroy(&(*s)->U));
+  PetscCall(VecDestroy(&(*s)->F));
+  PetscCall(VecDestroy(&(*s)->Uall));
+  PetscCall(VecDestroy(&(*s)->Udotall));
+  PetscCall(VecScatterDestroy(&(*s)->toall));
+  PetscCall(MatDestroy(&(*s)->J));
+  PetscCall(SNESDestroy(&(*s)->snes));
+  PetscCall(PetscFree(*s));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweSolverSetParams(SweSolver s, const SweParams *p)
+{
+  PetscFunctionBegin;
+  PetscCheck(!s->setup, s->comm, PETSC_ERR_ORDER, "set parameters before SweSolverSetUp");
+  s->par = *p;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweSolverGetParams(SweSolver s, const SweParams **p)
+{
+  PetscFunctionBegin;
+  *p = &s->par;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode CheckParams(SweSolver s)
+{
+  const SweParams *p = &s->par;
+
+  PetscFunctionBegin;
+#define CHECKPOS(v, name) PetscCheck(PetscIsNormalReal(v) && (v) > 0, s->comm, PETSC_ERR_ARG_OUTOFRANGE, "%s must be a positive number, got %g", name, (double)(v))
+#define CHECKNONNEG(v, name) PetscCheck(!PetscIsInfOrNanReal(v) && (v) >= 0, s->comm, PETSC_ERR_ARG_OUTOFRANGE, "%s must be a non-negative number, got %g", name, (double)(v))
+  CHECKPOS(p->g, "gravity g");
+  CHECKPOS(p->rho, "water density");
+  CHECKNONNEG(p->nu, "viscosity");
+  CHECKNONNEG(p->cf, "drag coefficient");
+  CHECKNONNEG(p->manning_n, "Manning n");
+  CHECKNONNEG(p->linear_drag, "linear drag");
+  CHECKPOS(p->upper_thickness, "upper-layer thickness");
+  CHECKPOS(p->h_min, "minimum water column");
+  CHECKNONNEG(p->rho_air, "air density");
+  CHECKNONNEG(p->wind_cd, "wind drag coefficient");
+  CHECKPOS(p->u_ref, "linearisation speed");
+  PetscCheck(!PetscIsInfOrNanReal(p->f), s->comm, PETSC_ERR_ARG_OUTOFRANGE, "Coriolis f must be finite");
+#undef CHECKPOS
+#undef CHECKNONNEG
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweSolverSetFromOptions(SweSolver s)
+{
+  SweParams *p = &s->par;
+
+  PetscFunctionBegin;
+  PetscOptionsBegin(s->comm, NULL, "Shallow-water solver options", "SweSolver");
+  PetscCall(PetscOptionsReal("-swe_g", "gravity (m/s^2)", "SweParams", p->g, &p->g, NULL));
+  PetscCall(PetscOptionsReal("-swe_rho", "water density (kg/m^3)", "SweParams", p->rho, &p->rho, NULL));
+  PetscCall(PetscOptionsReal("-swe_viscosity", "eddy viscosity (m^2/s)", "SweParams", p->nu, &p->nu, NULL));
+  PetscCall(PetscOptionsFList("-swe_friction", "friction law", "SweParams", SweFrictionList, p->friction, p->friction, sizeof(p->friction), NULL));
+  PetscCall(PetscOptionsReal("-swe_cf", "quadratic drag coefficient", "SweParams", p->cf, &p->cf, NULL));
+  PetscCall(PetscOptionsReal("-swe_manning_n", "Manning n (s/m^(1/3))", "SweParams", p->manning_n, &p->manning_n, NULL));
+  PetscCall(PetscOptionsReal("-swe_linear_drag", "linear drag velocity (m/s)", "SweParams", p->linear_drag, &p->linear_drag, NULL));
+  PetscCall(PetscOptionsBool("-swe_coriolis", "include the Coriolis force", "SweParams", p->coriolis, &p->coriolis, NULL));
+  PetscCall(PetscOptionsReal("-swe_coriolis_f", "Coriolis parameter (1/s)", "SweParams", p->f, &p->f, NULL));
+  PetscCall(PetscOptionsFList("-swe_column", "water column: full, still, upper-layer", "SweParams", SweColumnList, p->column, p->column, sizeof(p->column), NULL));
+  PetscCall(PetscOptionsReal("-swe_upper_thickness", "moving upper-layer thickness (m)", "SweParams", p->upper_thickness, &p->upper_thickness, NULL));
+  PetscCall(PetscOptionsReal("-swe_h_min", "smallest water column (m)", "SweParams", p->h_min, &p->h_min, NULL));
+  PetscCall(PetscOptionsReal("-swe_rho_air", "air density (kg/m^3)", "SweParams", p->rho_air, &p->rho_air, NULL));
+  PetscCall(PetscOptionsReal("-swe_wind_cd", "wind drag coefficient", "SweParams", p->wind_cd, &p->wind_cd, NULL));
+  PetscCall(PetscOptionsReal("-swe_u_ref", "speed of the linearised start-up friction (m/s)", "SweParams", p->u_ref, &p->u_ref, NULL));
+  PetscCall(PetscOptionsBool("-swe_advection", "include advection", "SweParams", p->advection, &p->advection, NULL));
+  PetscCall(PetscOptionsFList("-swe_disc", "discretisation", "SweParams", SweDiscList, p->discretisation, p->discretisation, sizeof(p->discretisation), NULL));
+  PetscCall(PetscOptionsReal("-swe_rtol", "Newton tolerance relative to the residual at rest", "SweSolver", s->rtol_ref, &s->rtol_ref, NULL));
+  PetscOptionsEnd();
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweSolverSetUp(SweSolver s)
+{
+  SweDiscSetUpFn setup;
+
+  PetscFunctionBegin;
+  if (s->setup) PetscFunctionReturn(0);
+  PetscCall(CheckParams(s));
+  PetscCall(SweGetFriction_Private(s->par.friction, &s->friction));
+  PetscCall(SweGetColumn_Private(s->par.column, &s->column));
+  PetscCall(SweGetDisc_Private(s->par.discretisation, &setup));
+  PetscCall((*setup)(s));
+  s->setup = PETSC_TRUE;
+  PetscFunctionReturn(0);
+}
+
+/* ------------------------------------------------------------ forcing */
+
+PetscErrorCode SweSolverSetOpenElevation(SweSolver s, PetscReal eta_north, PetscReal eta_south)
+{
+  PetscFunctionBegin;
+  PetscCheck(!PetscIsInfOrNanReal(eta_north) && !PetscIsInfOrNanReal(eta_south), s->comm, PETSC_ERR_ARG_OUTOFRANGE, "open-end elevations must be finite");
+  s->eta_north = eta_north;
+  s->eta_south = eta_south;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweSolverSetWind(SweSolver s, PetscReal speed, PetscReal from_deg)
+{
+  PetscReal th = from_deg * PETSC_PI / 180, tau;
+
+  PetscFunctionBegin;
+  PetscCheck(PetscIsNormalReal(speed) || speed == 0, s->comm, PETSC_ERR_ARG_OUTOFRANGE, "wind speed must be finite, got %g", (double)speed);
+  PetscCheck(speed >= 0, s->comm, PETSC_ERR_ARG_OUTOFRANGE, "wind speed must be >= 0, got %g m/s", (double)speed);
+  PetscCheck(!PetscIsInfOrNanReal(from_deg), s->comm, PETSC_ERR_ARG_OUTOFRANGE, "wind direction must be finite");
+  s->wind_speed = speed;
+  s->wind_from  = from_deg;
+  /* bulk formula tau = rho_air C_d W^2, towards from_deg + 180 */
+  tau       = s->par.rho_air * s->par.wind_cd * speed * speed;
+  s->tau[0] = -tau * PetscSinReal(th);
+  s->tau[1] = -tau * PetscCosReal(th);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweSolverSetExact(SweSolver s, SweExactFn fn, void *ctx)
+{
+  PetscFunctionBegin;
+  s->exact     = fn;
+  s->exact_ctx = ctx;
+  PetscFunctionReturn(0);
+}
+
+/* ------------------------------------------------------------ P2-P1 set-up */
+
+static PetscInt FindEdge(PetscInt ne, const PetscInt edge[], PetscInt a, PetscInt b)
+{
+  PetscInt lo = 0, hi = ne - 1, u = PetscMin(a, b), w = PetscMax(a, b);
+  while (lo <= hi) {
+    PetscInt mid = (lo + hi) / 2;
+    if (edge[2 * mid] == u && edge[2 * mid + 1] == w) return mid;
+    if (edge[2 * mid] < u || (edge[2 * mid] == u && edge[2 * mid + 1] < w)) lo = mid + 1;
+    else hi = mid - 1;
+  }
+  return -1;
+}
+
+static PetscErrorCode SNESFunction_Swe(SNES snes, Vec X, Vec F, void *ctx)
+{
+  PetscFunctionBegin;
+  (void)snes;
+  PetscCall(SweAssemble_Private((SweSolver)ctx, X, NULL, F, NULL));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode SNESJacobian_Swe(SNES snes, Vec X, Mat J, Mat P, void *ctx)
+{
+  SweSolver s = (SweSolver)ctx;
+
+  PetscFunctionBegin;
+  (void)snes;
+  (void)J;
+  PetscCall(SweAssemble_Private(s, X, NULL, NULL, P));
+  s->nlu++;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweDiscSetUp_P2P1(SweSolver s)
+{
+  PetscInt  *etag, *vcount, *dnnz, *onnz, *vts, *vt, *stamp, nloc;
+  PetscReal *vn;
+  KSP        ksp;
+  PC         pc;
+
+  PetscFunctionBegin;
+  PetscCall(BogazMeshGetSizes(s->mesh, &s->nv, &s->nt, &s->nb));
+  PetscCall(BogazMeshGetNodes(s->mesh, &s->xy));
+  PetscCall(BogazMeshGetTriangles(s->mesh, &s->tri));
+  PetscCall(BogazMeshGetNeighbours(s->mesh, &s->nbr));
+  PetscCall(BogazMeshGetBoundary(s->mesh, &s->bedge, &s->btag));
+  PetscCall(BogazMeshGetEdges(s->mesh, &s->ne, &s->edge, &s->tedge));
+  PetscCall(BogazMeshGetDepth(s->mesh, &s->depth));
+  PetscCheck(s->depth, s->comm, PETSC_ERR_ARG_WRONGSTATE, "the mesh has no depth: set one (BogazMeshSetDepth) before solving");
+  for (PetscInt i = 0; i < s->nv; i++) PetscCheck(s->depth[i] > 0, s->comm, PETSC_ERR_ARG_OUTOFRANGE, "depth %g m at node %" PetscInt_FMT " is not positive", (double)s->depth[i], i);
+  s->np   = s->nv + s->ne;
+  s->ndof = 3 * s->nv + 2 * s->ne;
+
+  /* boundary tag of each triangle edge */
+  PetscCall(PetscCalloc1(s->ne, &etag));
+  for (PetscInt b = 0; b < s->nb; b++) {
+    PetscInt e = FindEdge(s->ne, s->edge, s->bedge[2 * b], s->bedge[2 * b + 1]);
+    PetscCheck(e >= 0, s->comm, PETSC_ERR_PLIB, "boundary edge %" PetscInt_FMT " is not an edge of the mesh", b);
+    etag[e] = s->btag[b];
+  }
+  PetscCall(PetscCalloc1(3 * s->nt, &s->ttag));
+  {
+    PetscInt open = 0;
+    for (PetscInt t = 0; t < s->nt; t++)
+      for (PetscInt k = 0; k < 3; k++)
+        if (s->nbr[3 * t + k] < 0) {
+          s->ttag[3 * t + k] = etag[s->tedge[3 * t + k]];
+          PetscCheck(s->ttag[3 * t + k] > 0, s->comm, PETSC_ERR_PLIB, "triangle %" PetscInt_FMT " has an untagged boundary edge", t);
+          if (s->ttag[3 * t + k] != BOGAZ_BC_WALL) open++;
+        }
+    PetscCheck(open > 0, s->comm, PETSC_ERR_ARG_WRONG, "the mesh has no open boundary: the elevation would be undetermined");
+  }
+
+  /* wall constraints: edge midpoints take the edge normal; vertices the mean of their wall-edge normals,
+     or no flow at all where two wall edges turn by more than 60 degrees (or more than two meet) */
+  PetscCall(PetscMalloc2(s->np, &s->ctype, 2 * s->np, &s->nrm));
+  PetscCall(PetscCalloc2(s->nv, &vcount, 4 * s->nv, &vn));
+  for (PetscInt pn = 0; pn < s->np; pn++) {
+    s->ctype[pn]       = SWE_FREE;
+    s->nrm[2 * pn]     = 0;
+    s->nrm[2 * pn + 1] = 0;
+  }
+  for (PetscInt b = 0; b < s->nb; b++) {
+    PetscInt  a = s->bedge[2 * b], c = s->bedge[2 * b + 1], e;
+    PetscReal dx = s->xy[2 * c] - s->xy[2 * a], dy = s->xy[2 * c + 1] - s->xy[2 * a + 1], len = PetscSqrtReal(dx * dx + dy * dy), n[2] = {dy / len, -dx / len};
+    if (s->btag[b] != BOGAZ_BC_WALL) continue;
+    e                                 = FindEdge(s->ne, s->edge, a, c);
+    s->ctype[s->nv + e]               = SWE_SLIP;
+    s->nrm[2 * (s->nv + e)]           = n[0];
+    s->nrm[2 * (s->nv + e) + 1]       = n[1];
+    for (PetscInt vv = 0; vv < 2; vv++) {
+      PetscInt i = vv ? c : a;
+      if (vcount[i] < 2) {
+        vn[4 * i + 2 * vcount[i]]     = n[0];
+        vn[4 * i + 2 * vcount[i] + 1] = n[1];
+      }
+      vcount[i]++;
+    }
+  }
+  for (PetscInt i = 0; i < s->nv; i++) {
+    if (!vcount[i]) continue;
+    if (vcount[i] == 1) {
+      s->ctype[i]      = SWE_SLIP;
+      s->nrm[2 * i]     = vn[4 * i];
+      s->nrm[2 * i + 1] = vn[4 * i + 1];
+    } else if (vcount[i] == 2 && vn[4 * i] * vn[4 * i + 2] + vn[4 * i + 1] * vn[4 * i + 3] > 0.5) {
+      PetscReal nx = vn[4 * i] + vn[4 * i + 2], ny = vn[4 * i + 1] + vn[4 * i + 3], l = PetscSqrtReal(nx * nx + ny * ny);
+      s->ctype[i]       = SWE_SLIP;
+      s->nrm[2 * i]     = nx / l;
+      s->nrm[2 * i + 1] = ny / l;
+    } else s->ctype[i] = SWE_FIXED;
+  }
+  PetscCall(PetscFree2(vcount, vn));
+  PetscCall(PetscFree(etag));
+
+  /* row scales: continuity by sqrt(g/H) (units of the momentum rows, m^3/s^2), constraints by nu */
+  {
+    PetscReal Hm = 0, H, d1, d2;
+    for (PetscInt i = 0; i < s->nv; i++) {
+      s->column(&s->par, s->depth[i], 0, &H, &d1, &d2);
+      Hm += H / s->nv;
+    }
+    s->sc   = PetscSqrtReal(s->par.g / Hm);
+    s->scon = PetscMax(s->par.nu, 1.0);
+  }
+
+  /* layout and preallocation from the triangle patches of every P2 node */
+  PetscCall(VecCreateMPI(s->comm, PETSC_DECIDE, s->ndof, &s->U));
+  PetscCall(VecDuplicate(s->U, &s->F));
+  PetscCall(VecGetOwnershipRange(s->U, &s->rstart, &s->rend));
+  PetscCall(VecScatterCreateToAll(s->U, &s->toall, &s->Uall));
+  PetscCall(VecDuplicate(s->Uall, &s->Udotall));
+  s->tstart = (PetscInt)((s->nt * (PetscInt64)s->rank) / s->size);
+  s->tend   = (PetscInt)((s->nt * (PetscInt64)(s->rank + 1)) / s->size);
+  nloc      = s->rend - s->rstart;
+  PetscCall(PetscCalloc2(nloc, &dnnz, nloc, &onnz));
+  PetscCall(PetscCalloc3(s->nv + 1, &vts, 3 * s->nt, &vt, s->np, &stamp));
+  for (PetscInt t = 0; t < s->nt; t++)
+    for (PetscInt k = 0; k < 3; k++) vts[s->tri[3 * t + k] + 1]++;
+  for (PetscInt i = 0; i < s->nv; i++) vts[i + 1] += vts[i];
+  {
+    PetscInt *fill;
+    PetscCall(PetscCalloc1(s->nv, &fill));
+    for (PetscInt t = 0; t < s->nt; t++)
+      for (PetscInt k = 0; k < 3; k++) {
+        PetscInt i                 = s->tri[3 * t + k];
+        vt[vts[i] + fill[i]++] = t;
+      }
+    PetscCall(PetscFree(fill));
+  }
+  for (PetscInt pn = 0; pn < s->np; pn++) stamp[pn] = -1;
+  for (PetscInt pn = 0; pn < s->np; pn++) {
+    PetscInt nd = 0, no = 0, rows[3], nrow, a = pn < s->nv ? pn : s->edge[2 * (pn - s->nv)], b = pn < s->nv ? -1 : s->edge[2 * (pn - s->nv) + 1];
+    nrow    = pn < s->nv ? 3 : 2;
+    rows[0] = SweDofVel(s, pn, 0);
+    rows[1] = SweDofVel(s, pn, 1);
+    rows[2] = pn < s->nv ? SweDofEta(pn) : -1;
+    if (rows[nrow - 1] < s->rstart || rows[0] >= s->rend) continue;
+    for (PetscInt j = vts[a]; j < vts[a + 1]; j++) {
+      PetscInt t = vt[j], *v = (PetscInt *)&s->tri[3 * t];
+      if (b >= 0 && v[0] != b && v[1] != b && v[2] != b) continue;
+      for (PetscInt q = 0; q < 6; q++) {
+        PetscInt qn = q < 3 ? v[q] : s->nv + s->tedge[3 * t + q - 3], nc = qn < s->nv ? 3 : 2;
+        if (stamp[qn] == pn) continue;
+        stamp[qn] = pn;
+        for (PetscInt c = 0; c < nc; c++) {
+          PetscInt col = c < 2 ? SweDofVel(s, qn, c) : SweDofEta(qn);
+          if (col >= s->rstart && col < s->rend) nd++;
+          else no++;
+        }
+      }
+    }
+    for (PetscInt r = 0; r < nrow; r++)
+      if (rows[r] >= s->rstart && rows[r] < s->rend) {
+        dnnz[rows[r] - s->rstart] = nd;
+        onnz[rows[r] - s->rstart] = no;
+      }
+  }
+  PetscCall(PetscFree3(vts, vt, stamp));
+  PetscCall(MatCreateAIJ(s->comm, nloc, nloc, s->ndof, s->ndof, 0, dnnz, 0, onnz, &s->J));
+  PetscCall(MatSetOption(s->J, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
+  PetscCall(PetscFree2(dnnz, onnz));
+  /* fix the pattern once, with explicit zeros where a row has no coupling, so every later factorisation
+     reuses the symbolic analysis */
+  PetscCall(SweAssemble_Private(s, s->U, NULL, NULL, s->J));
+  {
+    MatInfo info;
+    PetscCall(MatGetInfo(s->J, MAT_GLOBAL_SUM, &info));
+    s->nnz = (PetscInt)info.nz_used;
+  }
+
+  PetscCall(SNESCreate(s->comm, &s->snes));
+  PetscCall(SNESSetType(s->snes, SNESNEWTONLS));
+  PetscCall(SNESSetFunction(s->snes, s->F, SNESFunction_Swe, s));
+  PetscCall(SNESSetJacobian(s->snes, s->J, s->J, SNESJacobian_Swe, s));
+  PetscCall(SNESGetKSP(s->snes, &ksp));
+  PetscCall(KSPSetType(ksp, KSPPREONLY));
+  PetscCall(KSPGetPC(ksp, &pc));
+  PetscCall(PCSetType(pc, PCLU));
+  PetscCall(PCFactorSetMatSolverType(pc, s->size == 1 ? MATSOLVERUMFPACK : MATSOLVERMUMPS));
+  PetscCall(SNESSetTolerances(s->snes, 0, 1e-12, 0, 25, PETSC_DEFAULT));
+  PetscCall(SNESSetConvergenceHistory(s->snes, s->hist, NULL, 128, PETSC_TRUE));
+  PetscCall(SNESSetFromOptions(s->snes));
+  {
+    PetscReal stol;
+    PetscInt  maxf;
+    PetscCall(SNESGetTolerances(s->snes, &s->atol_user, &s->rtol_user, &stol, &s->maxit, &maxf));
+  }
+  PetscFunctionReturn(0);
+}
+
+/* ------------------------------------------------------------ steady solve */
+
+PetscErrorCode SweSolverSolveSteady(SweSolver s, SweGuess guess, PetscBool *converged)
+{
+  Vec                 U0, Z;
+  PetscReal           ref;
+  SNESConvergedReason reason;
+  KSP                 ksp;
+
+  PetscFunctionBegin;
+  PetscCall(SweSolverSetUp(s));
+  s->transient = PETSC_FALSE;
+  s->nlu       = 0;
+  PetscCall(VecDuplicate(s->U, &U0));
+  PetscCall(VecDuplicate(s->U, &Z));
+  PetscCall(VecCopy(s->U, U0));
+  /* the residual of the state at rest measures the forcing; Newton's tolerance is relative to it */
+  PetscCall(VecZeroEntries(Z));
+  PetscCall(SweAssemble_Private(s, Z, NULL, s->F, NULL));
+  PetscCall(VecNorm(s->F, NORM_2, &ref));
+  PetscCall(SNESGetKSP(s->snes, &ksp));
+  if (guess == SWE_GUESS_ZERO) PetscCall(VecZeroEntries(s->U));
+  else if (guess == SWE_GUESS_LINEAR) {
+    /* one solve of the problem linearised about rest, with friction at the speed u_ref: a start of
+       the right magnitude (at rest the quadratic law has no linear part and Newton's first step
+       would be frictionless) */
+    KSPConvergedReason kr;
+    s->linearised = PETSC_TRUE;
+    PetscCall(SweAssemble_Private(s, Z, NULL, NULL, s->J));
+    s->linearised = PETSC_FALSE;
+    PetscCall(KSPSetOperators(ksp, s->J, s->J));
+    PetscCall(KSPSolve(ksp, s->F, s->U));
+    PetscCall(KSPGetConvergedReason(ksp, &kr));
+    PetscCheck(kr >= 0, s->comm, PETSC_ERR_NOT_CONVERGED, "the linearised start-up solve failed (%s)", KSPConvergedReasons[kr]);
+    PetscCall(VecScale(s->U, -1));
+    s->nlu++;
+  }
+  PetscCall(SNESSetTolerances(s->snes, PetscMax(PetscMax(s->atol_user, s->rtol_ref * ref), 1e-250), s->rtol_user, 0, s->maxit, PETSC_DEFAULT));
+  PetscCall(SNESSolve(s->snes, NULL, s->U));
+  PetscCall(SNESGetConvergedReason(s->snes, &reason));
+  PetscCall(SNESGetIterationNumber(s->snes, &s->its));
+  PetscCall(SNESGetFunctionNorm(s->snes, &s->fnorm));
+  {
+    PetscReal *h;
+    PetscCall(SNESGetConvergenceHistory(s->snes, &h, NULL, &s->nhist));
+    s->fnorm0 = s->nhist > 0 ? h[0] : s->fnorm;
+  }
+  *converged = (PetscBool)(reason > 0);
+  PetscCall(PetscInfo(s->snes, "steady solve: %s after %" PetscInt_FMT " Newton iterations, |F| %g (at rest %g)\n", SNESConvergedReasons[reason], s->its, (double)s->fnorm, (double)ref));
+  if (!*converged) PetscCall(VecCopy(U0, s->U));
+  PetscCall(VecDestroy(&U0));
+  PetscCall(VecDestroy(&Z));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweSolverGetSolveInfo(SweSolver s, PetscInt *its, PetscReal *fnorm, PetscReal *fnorm0, PetscInt *nlu)
+{
+  PetscFunctionBegin;
+  if (its) *its = s->its;
+  if (fnorm) *fnorm = s->fnorm;
+  if (fnorm0) *fnorm0 = s->fnorm0;
+  if (nlu) *nlu = s->nlu;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweSolverGetResidualHistory(SweSolver s, PetscInt *n, const PetscReal **hist)
+{
+  PetscFunctionBegin;
+  *n    = s->nhist;
+  *hist = s->hist;
+  PetscFunctionReturn(0);
+}
+
+/* ------------------------------------------------------------ fields */
+
+PetscErrorCode SweSolverGetFields(SweSolver s, PetscReal u[], PetscReal v[], PetscReal eta[], PetscReal ue[], PetscReal ve[])
+{
+  const PetscScalar *x;
+
+  PetscFunctionBegin;
+  PetscCall(VecScatterBegin(s->toall, s->U, s->Uall, INSERT_VALUES, SCATTER_FORWARD));
+  PetscCall(VecScatterEnd(s->toall, s->U, s->Uall, INSERT_VALUES, SCATTER_FORWARD));
+  PetscCall(VecGetArrayRead(s->Uall, &x));
+  for (PetscInt i = 0; i < s->nv; i++) {
+    if (u) u[i] = x[3 * i];
+    if (v) v[i] = x[3 * i + 1];
+    if (eta) eta[i] = x[3 * i + 2];
+  }
+  for (PetscInt e = 0; e < s->ne; e++) {
+    if (ue) ue[e] = x[3 * s->nv + 2 * e];
+    if (ve) ve[e] = x[3 * s->nv + 2 * e + 1];
+  }
+  PetscCall(VecRestoreArrayRead(s->Uall, &x));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweSolverSetFields(SweSolver s, const PetscReal u[], const PetscReal v[], const PetscReal eta[], const PetscReal ue[], const PetscReal ve[])
+{
+  PetscScalar *x;
+
+  PetscFunctionBegin;
+  PetscCall(SweSolverSetUp(s));
+  PetscCall(VecGetArray(s->U, &x));
+  for (PetscInt i = 0; i < s->nv; i++) {
+    PetscReal val[3] = {u[i], v[i], eta[i]};
+    for (PetscInt c = 0; c < 3; c++)
+      if (3 * i + c >= s->rstart && 3 * i + c < s->rend) x[3 * i + c - s->rstart] = val[c];
+  }
+  for (PetscInt e = 0; e < s->ne; e++) {
+    PetscInt  r      = 3 * s->nv + 2 * e;
+    PetscReal val[2] = {ue[e], ve[e]};
+    for (PetscInt c = 0; c < 2; c++)
+      if (r + c >= s->rstart && r + c < s->rend) x[r + c - s->rstart] = val[c];
+  }
+  PetscCall(VecRestoreArray(s->U, &x));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweSolverGetState(SweSolver s, Vec *U)
+{
+  PetscFunctionBegin;
+  PetscCall(SweSolverSetUp(s));
+  *U = s->U;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweSolverGetSizes(SweSolver s, PetscInt *ndof, PetscInt *nnz)
+{
+  PetscFunctionBegin;
+  PetscCall(SweSolverSetUp(s));
+  if (ndof) *ndof = s->ndof;
+  if (nnz) *nnz = s->nnz;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweSolverGetPeakSpeed(SweSolver s, PetscReal *peak)
+{
+  const PetscScalar *x;
+  PetscReal          m = 0;
+
+  PetscFunctionBegin;
+  PetscCall(VecScatterBegin(s->toall, s->U, s->Uall, INSERT_VALUES, SCATTER_FORWARD));
+  PetscCall(VecScatterEnd(s->toall, s->U, s->Uall, INSERT_VALUES, SCATTER_FORWARD));
+  PetscCall(VecGetArrayRead(s->Uall, &x));
+  for (PetscInt pn = 0; pn < s->np; pn++) {
+    PetscReal a = x[SweDofVel(s, pn, 0)], b = x[SweDofVel(s, pn, 1)];
+    m           = PetscMax(m, PetscSqrtReal(a * a + b * b));
+  }
+  PetscCall(VecRestoreArrayRead(s->Uall, &x));
+  *peak = m;
+  PetscFunctionReturn(0);
+}

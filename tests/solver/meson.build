@@ -1,0 +1,25 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Tests of the solver module: `meson test --suite solver`.
+test_inc = include_directories('..')
+foreach t : ['test_steady', 'test_mms']
+  exe = executable(t, t + '.c', dependencies : bogaz_solver_dep, include_directories : test_inc)
+  test(t, exe, suite : ['solver', 'unit'], workdir : meson.current_build_dir(), timeout : 120)
+endforeach
+
+test_tool = executable('test_tool', 'test_tool.c', dependencies : bogaz_solver_dep, include_directories : test_inc)
+test('test_tool', test_tool, args : [swe_solve], suite : ['solver', 'unit'], workdir : meson.current_build_dir(), timeout : 180)
+mpiexec = find_program('mpiexec', required : false)
+if mpiexec.found()
+  # root in containers needs Open MPI's consent; harmless otherwise
+  test('test_mpi', test_tool, args : [swe_solve, mpiexec.full_path()], suite : ['solver', 'unit'],
+       workdir : meson.current_build_dir(), timeout : 180, is_parallel : false,
+       env : ['OMPI_ALLOW_RUN_AS_ROOT=1', 'OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1'])
+endif
+
+if get_option('benchmarks')
+  bench_solve = executable('bench_solve', 'bench_solve.c', dependencies : bogaz_solver_dep)
+  benchmark('bench_solve', bench_solve, suite : 'solver', timeout : 900)
+  # the default sweep of swe-solve (prints one line per scenario with Newton iterations and seconds)
+  benchmark('bench_sweep', swe_solve, args : ['--out', 'bench-sweep.h5'], suite : 'solver',
+            workdir : meson.current_build_dir(), timeout : 900)
+endif

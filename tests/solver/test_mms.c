@@ -1,0 +1,243 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Method of manufactured solutions: P2 velocity converges at order 3 and P1 elevation at order 2 in L2 (all terms on). */
+#include "bogaz_test.h"
+#include "swe_test.h"
+
+#define ML 2000.0
+#define MW 1000.0
+#define U0 0.5
+#define E0 0.05
+
+static PetscReal LinearDepth(PetscReal x, PetscReal y, void *ctx) { (void)y; (void)ctx; return 20 + 0.002 * x; }
+
+/* slip-compatible on the walls y = +-W/2: v = 0 and du/dy = 0 there */
+static void Exact(PetscReal x, PetscReal y, void *ctx, PetscReal u[2], PetscReal gu[4], PetscReal lap[2], PetscReal *eta, PetscReal ge[2])
+{
+  PetscReal a = PETSC_PI / ML, b = PETSC_PI / MW, Y = y + MW / 2;
+  (void)ctx;
+  u[0]   = U0 * (1 + 0.3 * PetscSinReal(a * x) * PetscCosReal(b * Y));
+  u[1]   = 0.2 * U0 * PetscSinReal(2 * a * x) * PetscSinReal(b * Y);
+  gu[0]  = 0.3 * U0 * a * PetscCosReal(a * x) * PetscCosReal(b * Y);
+  gu[1]  = -0.3 * U0 * b * PetscSinReal(a * x) * PetscSinReal(b * Y);
+  gu[2]  = 0.4 * U0 * a * PetscCosReal(2 * a * x) * PetscSinReal(b * Y);
+  gu[3]  = 0.2 * U0 * b * PetscSinReal(2 * a * x) * PetscCosReal(b * Y);
+  lap[0] = -0.3 * U0 * (a * a + b * b) * PetscSinReal(a * x) * PetscCosReal(b * Y);
+  lap[1] = -0.2 * U0 * (4 * a * a + b * b) * PetscSinReal(2 * a * x) * PetscSinReal(b * Y);
+  *eta   = E0 * (PetscCosReal(a * x) + 0.3 * PetscSinReal(b * y));
+  ge[0]  = -E0 * a * PetscSinReal(a * x);
+  ge[1]  = 0.3 * E0 * b * PetscCosReal(b * y);
+}
+
+static const PetscReal QW[7]    = {0.225, 0.132394152788506, 0.132394152788506, 0.132394152788506, 0.125939180544827, 0.125939180544827, 0.125939180544827};
+static const PetscReal QL[7][3] = {
+  {1.0 / 3, 1.0 / 3, 1.0 / 3},
+  {0.059715871789770, 0.470142064105115, 0.470142064105115},
+  {0.470142064105115, 0.059715871789770, 0.470142064105115},
+  {0.470142064105115, 0.470142064105115, 0.059715871789770},
+  {0.797426985353087, 0.101286507323456, 0.101286507323456},
+  {0.101286507323456, 0.797426985353087, 0.101286507323456},
+  {0.101286507323456, 0.101286507323456, 0.797426985353087}
+};
+
+/* Barycentric corners of sub-triangle k (0..15) of the two-level midpoint subdivision of a triangle. */
+static void SubTriangle(PetscInt k, PetscReal corner[3][3])
+{
+  PetscReal c[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (PetscInt level = 0; level < 2; level++) {
+    PetscInt  child = level == 0 ? k / 4 : k % 4;
+    PetscReal m[3][3], n[3][3];
+    for (PetscInt j = 0; j < 3; j++) /* m[i] = midpoint opposite corner i */
+      for (PetscInt d = 0; d < 3; d++) m[j][d] = 0.5 * (c[(j + 1) % 3][d] + c[(j + 2) % 3][d]);
+    for (PetscInt d = 0; d < 3; d++) {
+      if (child == 3) {
+        n[0][d] = m[0][d]; n[1][d] = m[1][d]; n[2][d] = m[2][d];
+      } else {
+        PetscInt i = child;
+        n[i][d]           = c[i][d];
+        n[(i + 1) % 3][d] = m[(i + 2) % 3][d];
+        n[(i + 2) % 3][d] = m[(i + 1) % 3][d];
+      }
+    }
+    memcpy(&c[0][0], &n[0][0], 9 * sizeof(PetscReal));
+  }
+  memcpy(&corner[0][0], &c[0][0], 9 * sizeof(PetscReal));
+}
+
+static PetscInt FindEdge(PetscInt ne, const PetscInt edge[], PetscInt a, PetscInt b)
+{
+  PetscInt lo = 0, hi = ne - 1, u = PetscMin(a, b), w = PetscMax(a, b);
+  while (lo <= hi) {
+    PetscInt mid = (lo + hi) / 2;
+    if (edge[2 * mid] == u && edge[2 * mid + 1] == w) return mid;
+    if (edge[2 * mid] < u || (edge[2 * mid] == u && edge[2 * mid + 1] < w)) lo = mid + 1;
+    else hi = mid - 1;
+  }
+  return -1;
+}
+
+/* Uniform refinement (each triangle into four at its edge midpoints), depth re-evaluated. */
+static PetscErrorCode Refine(BogazMesh coarse, BogazMesh *fine)
+{
+  PetscInt         nv, nt, nb, ne, *tri, *be, *bt;
+  const PetscInt  *ctri, *edge, *tedge, *cbe, *cbt;
+  const PetscReal *cxy;
+  PetscReal       *xy, *h;
+
+  PetscFunctionBegin;
+  PetscCall(BogazMeshGetSizes(coarse, &nv, &nt, &nb));
+  PetscCall(BogazMeshGetEdges(coarse, &ne, &edge, &tedge));
+  PetscCall(BogazMeshGetNodes(coarse, &cxy));
+  PetscCall(BogazMeshGetTriangles(coarse, &ctri));
+  PetscCall(BogazMeshGetBoundary(coarse, &cbe, &cbt));
+  PetscCall(PetscMalloc5(2 * (nv + ne), &xy, 12 * nt, &tri, 4 * nb, &be, 2 * nb, &bt, nv + ne, &h));
+  PetscCall(PetscArraycpy(xy, cxy, 2 * nv));
+  for (PetscInt e = 0; e < ne; e++) {
+    xy[2 * (nv + e)]     = 0.5 * (cxy[2 * edge[2 * e]] + cxy[2 * edge[2 * e + 1]]);
+    xy[2 * (nv + e) + 1] = 0.5 * (cxy[2 * edge[2 * e] + 1] + cxy[2 * edge[2 * e + 1] + 1]);
+  }
+  for (PetscInt i = 0; i < nv + ne; i++) h[i] = LinearDepth(xy[2 * i], xy[2 * i + 1], NULL);
+  for (PetscInt t = 0; t < nt; t++) {
+    PetscInt v0 = ctri[3 * t], v1 = ctri[3 * t + 1], v2 = ctri[3 * t + 2], m0 = nv + tedge[3 * t], m1 = nv + tedge[3 * t + 1], m2 = nv + tedge[3 * t + 2];
+    PetscInt c[12] = {v0, m2, m1, m2, v1, m0, m1, m0, v2, m0, m1, m2};
+    PetscCall(PetscArraycpy(&tri[12 * t], c, 12));
+  }
+  for (PetscInt b = 0; b < nb; b++) {
+    PetscInt m = nv + FindEdge(ne, edge, cbe[2 * b], cbe[2 * b + 1]);
+    be[4 * b]     = cbe[2 * b];
+    be[4 * b + 1] = m;
+    be[4 * b + 2] = m;
+    be[4 * b + 3] = cbe[2 * b + 1];
+    bt[2 * b] = bt[2 * b + 1] = cbt[b];
+  }
+  PetscCall(BogazMeshCreateFromArrays(PETSC_COMM_WORLD, nv + ne, xy, 4 * nt, tri, 2 * nb, be, bt, fine));
+  PetscCall(BogazMeshSetDepth(*fine, h));
+  PetscCall(PetscFree5(xy, tri, be, bt, h));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Level(PetscInt lev, PetscReal *eu, PetscReal *eg, PetscReal *ee, PetscInt *its)
+{
+  BogazMesh        mesh;
+  SweSolver        s;
+  SweParams        p;
+  PetscBool        conv;
+  PetscInt         nv, nt, nb, ne;
+  const PetscInt  *tri, *edge, *tedge;
+  const PetscReal *xy;
+  PetscReal       *u, *v, *eta, *ue, *ve, su = 0, sg = 0, se = 0;
+
+  PetscFunctionBegin;
+  /* nested meshes: a distorted coarse mesh, refined uniformly lev times */
+  PetscCall(ChannelMeshJitter(ML, MW, 6, 3, NULL, LinearDepth, NULL, 0.3, &mesh));
+  for (PetscInt l = 0; l < lev; l++) {
+    BogazMesh fine;
+    PetscCall(Refine(mesh, &fine));
+    PetscCall(BogazMeshDestroy(&mesh));
+    mesh = fine;
+  }
+  PetscCall(BogazMeshGetSizes(mesh, &nv, &nt, &nb));
+  PetscCall(BogazMeshGetEdges(mesh, &ne, &edge, &tedge));
+  PetscCall(BogazMeshGetNodes(mesh, &xy));
+  PetscCall(BogazMeshGetTriangles(mesh, &tri));
+  PetscCall(SweParamsDefault(&p));
+  PetscCall(PetscStrncpy(p.column, "full", sizeof(p.column)));
+  PetscCall(SweSolverCreate(PETSC_COMM_WORLD, mesh, &s));
+  PetscCall(SweSolverSetParams(s, &p));
+  PetscCall(SweSolverSetFromOptions(s));
+  PetscCall(SweSolverSetWind(s, 10, 30));
+  PetscCall(SweSolverSetExact(s, Exact, NULL));
+  PetscCall(SweSolverSolveSteady(s, SWE_GUESS_LINEAR, &conv));
+  EXPECT(conv, "MMS level %" PetscInt_FMT ": Newton did not converge", lev);
+  PetscCall(SweSolverGetSolveInfo(s, its, NULL, NULL, NULL));
+  PetscCall(PetscMalloc5(nv, &u, nv, &v, nv, &eta, ne, &ue, ne, &ve));
+  PetscCall(BogazMeshGetEdges(mesh, &ne, &edge, &tedge));
+  PetscCall(SweSolverGetFields(s, u, v, eta, ue, ve));
+  for (PetscInt t = 0; t < nt; t++) {
+    const PetscInt *c = &tri[3 * t];
+    PetscReal       A = 0.5 * ((xy[2 * c[1]] - xy[2 * c[0]]) * (xy[2 * c[2] + 1] - xy[2 * c[0] + 1]) - (xy[2 * c[2]] - xy[2 * c[0]]) * (xy[2 * c[1] + 1] - xy[2 * c[0] + 1]));
+    /* the error integrals on 16 sub-triangles: the 7 points of the rule itself lie close to where the
+       cubic P2 error vanishes and would under-read it */
+    for (PetscInt sub = 0; sub < 16; sub++) {
+      PetscReal corner[3][3];
+      SubTriangle(sub, corner);
+      for (PetscInt q = 0; q < 7; q++) {
+        PetscReal l[3], x = 0, y = 0, uex[2], gu[4], lap[2], eex, ge[2], du, dv, de;
+        for (PetscInt k = 0; k < 3; k++) l[k] = QL[q][0] * corner[0][k] + QL[q][1] * corner[1][k] + QL[q][2] * corner[2][k];
+        for (PetscInt k = 0; k < 3; k++) {
+          x += l[k] * xy[2 * c[k]];
+          y += l[k] * xy[2 * c[k] + 1];
+        }
+        Exact(x, y, NULL, uex, gu, lap, &eex, ge);
+        du = BogazMeshInterpolate(mesh, t, l, u, ue) - uex[0];
+        dv = BogazMeshInterpolate(mesh, t, l, v, ve) - uex[1];
+        de = BogazMeshInterpolate(mesh, t, l, eta, NULL) - eex;
+        {
+          /* gradient of the P2 field: grad phi_k = (4 l_k - 1) grad l_k, grad phi_3+k = 4 (l_k1 grad l_k2 + l_k2 grad l_k1) */
+          PetscReal gl[3][2], gr[2][2] = {{0, 0}, {0, 0}};
+          const PetscInt *te = &tedge[3 * t];
+          for (PetscInt k = 0; k < 3; k++) {
+            PetscInt k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+            gl[k][0] = (xy[2 * c[k1] + 1] - xy[2 * c[k2] + 1]) / (2 * A);
+            gl[k][1] = (xy[2 * c[k2]] - xy[2 * c[k1]]) / (2 * A);
+          }
+          for (PetscInt k = 0; k < 3; k++) {
+            PetscInt k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+            for (PetscInt d = 0; d < 2; d++) {
+              PetscReal gv = (4 * l[k] - 1) * gl[k][d], ge2 = 4 * (l[k1] * gl[k2][d] + l[k2] * gl[k1][d]);
+              gr[0][d] += u[c[k]] * gv + ue[te[k]] * ge2;
+              gr[1][d] += v[c[k]] * gv + ve[te[k]] * ge2;
+            }
+          }
+          for (PetscInt d = 0; d < 4; d++) sg += QW[q] * A / 16 * PetscSqr(gr[d / 2][d % 2] - gu[d]);
+        }
+        su += QW[q] * A / 16 * (du * du + dv * dv);
+        se += QW[q] * A / 16 * de * de;
+      }
+    }
+  }
+  *eu = PetscSqrtReal(su / (ML * MW)) / U0;
+  *ee = PetscSqrtReal(se / (ML * MW)) / E0;
+  *eg = PetscSqrtReal(sg / (ML * MW)) / (U0 * PETSC_PI / MW);
+  PetscCall(PetscFree5(u, v, eta, ue, ve));
+  PetscCall(SweSolverDestroy(&s));
+  PetscCall(BogazMeshDestroy(&mesh));
+  PetscFunctionReturn(0);
+}
+
+static PetscReal Slope(PetscInt m, const PetscReal h[], const PetscReal e[])
+{
+  PetscReal sx = 0, sxx = 0, sy = 0, sxy = 0;
+  for (PetscInt l = 0; l < m; l++) {
+    PetscReal x = PetscLog2Real(h[l]), y = PetscLog2Real(e[l]);
+    sx += x; sxx += x * x; sy += y; sxy += x * y;
+  }
+  return (m * sxy - sx * sy) / (m * sxx - sx * sx);
+}
+
+static PetscErrorCode Run(void)
+{
+  PetscInt  nlev = 4, its;
+  PetscReal h[4], eu[4], eg[4], ee[4], ou, og, oe;
+
+  PetscFunctionBegin;
+  for (PetscInt l = 0; l < nlev; l++) {
+    h[l] = 1.0 / (2 << l);
+    PetscCall(Level(l + 1, &eu[l], &eg[l], &ee[l], &its));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "MMS h = H/%d: relative errors: u L2 %.3e, grad u L2 %.3e, eta L2 %.3e (%" PetscInt_FMT " Newton iterations)", 2 << l, (double)eu[l], (double)eg[l], (double)ee[l], its));
+    if (l) PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  orders %.2f %.2f %.2f", (double)PetscLog2Real(eu[l - 1] / eu[l]), (double)PetscLog2Real(eg[l - 1] / eg[l]), (double)PetscLog2Real(ee[l - 1] / ee[l])));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "\n"));
+  }
+  /* least-squares slopes over the three finest levels */
+  ou = Slope(3, h + 1, eu + 1);
+  og = Slope(3, h + 1, eg + 1);
+  oe = Slope(3, h + 1, ee + 1);
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "MMS fitted orders (finest three levels): u L2 %.3f (design 3), grad u L2 %.3f (design 2), eta L2 %.3f (design 2)\n", (double)ou, (double)og, (double)oe));
+  /* the velocity errors approach their orders from above on these meshes (L2 3.6 here, 3.45 one level
+     finer; gradient 2.5): they are held to at least the design order minus 0.2, eta to within 0.2 */
+  EXPECT(ou >= 3 - 0.2, "velocity L2 order %g below 3 - 0.2", (double)ou);
+  EXPECT(og >= 2 - 0.2, "velocity gradient L2 order %g below 2 - 0.2", (double)og);
+  EXPECT(PetscAbsReal(oe - 2) <= 0.2, "elevation L2 order %g not within 0.2 of 2", (double)oe);
+  PetscFunctionReturn(0);
+}
+
+BOGAZ_TEST_MAIN(Run)

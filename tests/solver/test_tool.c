@@ -1,0 +1,231 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* swe-solve as a tool: bad input is named and exits non-zero; a Newton failure keeps the completed scenarios; scenario file contents. */
+#include "bogaz_test.h"
+#include "bogaz_mesh.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+static const char *tool;
+
+/* Run the tool with arguments, capture stdout+stderr; return the exit status. */
+static int RunTool(const char *args, char *outbuf, size_t len)
+{
+  char  cmd[4096];
+  FILE *p;
+  size_t n = 0;
+  int   st;
+
+  snprintf(cmd, sizeof(cmd), "%s %s 2>&1", tool, args);
+  p = popen(cmd, "r");
+  if (!p) return -1;
+  while (n + 1 < len) {
+    size_t k = fread(outbuf + n, 1, len - 1 - n, p);
+    if (!k) break;
+    n += k;
+  }
+  outbuf[n] = 0;
+  st        = pclose(p);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+static PetscErrorCode Expect(const char *args, const char *needle)
+{
+  static char out[1 << 16];
+  int         st = RunTool(args, out, sizeof(out));
+
+  PetscFunctionBegin;
+  EXPECT(st != 0 && strstr(out, needle), "swe-solve %s: exit %d, output does not name '%s':\n%s", args, st, needle, out);
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode ScenarioNames(const char *path, char names[][64], int *n)
+{
+  hid_t      f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT), g;
+  H5G_info_t info;
+
+  PetscFunctionBegin;
+  *n = 0;
+  PetscCheck(f >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot open %s", path);
+  g = H5Gopen2(f, "/scenarios", H5P_DEFAULT);
+  H5Gget_info(g, &info);
+  for (hsize_t i = 0; i < info.nlinks && i < 16; i++) H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i, names[(*n)++], 64, H5P_DEFAULT);
+  H5Gclose(g);
+  H5Fclose(f);
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode ReadVector(hid_t g, const char *name, PetscInt n, double *v)
+{
+  hid_t ds = H5Dopen2(g, name, H5P_DEFAULT);
+
+  PetscFunctionBegin;
+  (void)n;
+  PetscCheck(ds >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_READ, "no dataset %s", name);
+  H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v);
+  H5Dclose(ds);
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Run(void)
+{
+  static char out[1 << 16];
+  char        names[16][64];
+  int         n, st;
+  const char *corrupt = "corrupt.h5", *badevent = "bad-event.txt";
+
+  PetscFunctionBegin;
+  {
+    FILE *fp = fopen(corrupt, "w");
+    fputs("not an HDF5 file\n", fp);
+    fclose(fp);
+    fp = fopen(badevent, "w");
+    fputs("name test\n0 0.3\n3600 abc\n", fp);
+    fclose(fp);
+  }
+  /* bad input: each names the problem and exits non-zero */
+  PetscCall(Expect("--delta-eta 2.5", "2.5"));
+  PetscCall(Expect("--delta-eta nan", "nan"));
+  PetscCall(Expect("--delta-eta 0,abc", "abc"));
+  PetscCall(Expect("--delta-eta -3", "-3"));
+  PetscCall(Expect("--viscosity nan", "viscosity"));
+  PetscCall(Expect("--wind 12", "SPEED@FROM_DEG"));
+  PetscCall(Expect("--friction sand", "sand"));
+  PetscCall(Expect("--mesh does-not-exist.h5", "does-not-exist.h5"));
+  PetscCall(Expect("--mesh corrupt.h5", "corrupt.h5"));
+  PetscCall(Expect("--resolution 150 --event does-not-exist.txt", "does-not-exist.txt"));
+  PetscCall(Expect("--resolution 150 --event bad-event.txt", "bad-event.txt:3"));
+
+  /* a Newton failure names delta eta and the residual, exits non-zero, keeps the completed scenario */
+  remove("keep.h5");
+  st = RunTool("--resolution 150 --delta-eta 0,0.3 --out keep.h5 -snes_max_it 1", out, sizeof(out));
+  EXPECT(st != 0 && strstr(out, "delta eta = +0.") && strstr(out, "residual"), "Newton failure: exit %d, output:\n%s", st, out);
+  PetscCall(ScenarioNames("keep.h5", names, &n));
+  EXPECT(n == 1 && !strcmp(names[0], "deta_+0.000"), "after the failure keep.h5 holds %d scenarios (%s), expected deta_+0.000", n, n ? names[0] : "");
+  /* a run that completes nothing leaves an existing file untouched */
+  {
+    struct stat a, b;
+    stat("keep.h5", &a);
+    st = RunTool("--resolution 150 --delta-eta 0.3 --out keep.h5 -snes_max_it 1", out, sizeof(out));
+    stat("keep.h5", &b);
+    EXPECT(st != 0 && a.st_size == b.st_size && a.st_mtime == b.st_mtime, "a failed run replaced keep.h5");
+    PetscCall(ScenarioNames("keep.h5", names, &n));
+    EXPECT(n == 1, "keep.h5 changed by a failed run");
+  }
+
+  /* a small sweep: names, attributes, station fluxes equal to 1e-8, P2 reconstruction fields present */
+  remove("sweep.h5");
+  st = RunTool("--resolution 150 --delta-eta 0.35,-0.1 --out sweep.h5", out, sizeof(out));
+  EXPECT(st == 0, "sweep failed (%d):\n%s", st, out);
+  if (st == 0) {
+    hid_t     f = H5Fopen("sweep.h5", H5F_ACC_RDONLY, H5P_DEFAULT), g;
+    double    flux[64], worst = 0, deta;
+    hsize_t   dim;
+    BogazMesh mesh;
+    PetscInt  nv, nt, nb, ne;
+    PetscCall(ScenarioNames("sweep.h5", names, &n));
+    EXPECT(n == 2 && !strcmp(names[0], "deta_+0.350") && !strcmp(names[1], "deta_-0.100"), "scenario names %s %s", n > 0 ? names[0] : "", n > 1 ? names[1] : "");
+    PetscCall(BogazMeshReadHDF5(PETSC_COMM_WORLD, f, "sweep.h5", &mesh));
+    PetscCall(BogazMeshGetSizes(mesh, &nv, &nt, &nb));
+    PetscCall(BogazMeshGetEdges(mesh, &ne, NULL, NULL));
+    g = H5Gopen2(f, "/scenarios/deta_+0.350", H5P_DEFAULT);
+    {
+      hid_t a = H5Aopen(g, "delta_eta_m", H5P_DEFAULT), ds = H5Dopen2(g, "station_flux_m3s", H5P_DEFAULT), sp = H5Dget_space(ds);
+      H5Aread(a, H5T_NATIVE_DOUBLE, &deta);
+      H5Aclose(a);
+      H5Sget_simple_extent_dims(sp, &dim, NULL);
+      H5Sclose(sp);
+      H5Dclose(ds);
+    }
+    EXPECT(deta == 0.35, "delta_eta_m %g", deta);
+    PetscCall(ReadVector(g, "station_flux_m3s", (PetscInt)dim, flux));
+    for (hsize_t k = 1; k < dim; k++) worst = PetscMax(worst, PetscAbsReal(flux[k] - flux[0]) / PetscAbsReal(flux[0]));
+    EXPECT(dim >= 2 && flux[0] > 0 && worst <= 1e-8, "Bosphorus station fluxes: %d stations, first %g m3/s, worst relative difference %g", (int)dim, dim ? flux[0] : 0.0, worst);
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "Bosphorus (150 m mesh) at +0.35 m: %d station fluxes %.3f m^3/s, equal to %.1e relative\n", (int)dim, flux[0], worst));
+    {
+      PetscReal *u, *ue;
+      PetscCall(PetscMalloc2(nv, &u, ne, &ue));
+      PetscCall(BogazFieldReadHDF5(mesh, g, "u", BOGAZ_FIELD_NODE, u));
+      PetscCall(BogazFieldReadHDF5(mesh, g, "u_edge", BOGAZ_FIELD_EDGE, ue));
+      PetscCall(BogazFieldReadHDF5(mesh, g, "north_going", BOGAZ_FIELD_NODE, u));
+      PetscCall(PetscFree2(u, ue));
+    }
+    H5Gclose(g);
+    /* the reversed flow at -0.1 m runs north: share of north-going water near 1 in every region */
+    g = H5Gopen2(f, "/scenarios/deta_-0.100", H5P_DEFAULT);
+    {
+      double share[32], fl[64];
+      PetscCall(ReadVector(g, "region_north_going_share", 10, share));
+      PetscCall(ReadVector(g, "station_flux_m3s", (PetscInt)dim, fl));
+      EXPECT(fl[0] < 0, "flux at -0.1 m is %g, expected north-going (negative)", fl[0]);
+      for (int r = 0; r < 10; r++) EXPECT(share[r] > 0.5, "region %d north-going share %g at delta eta -0.1 m", r, share[r]);
+    }
+    H5Gclose(g);
+    H5Fclose(f);
+    PetscCall(BogazMeshDestroy(&mesh));
+  }
+  PetscFunctionReturn(0);
+}
+
+/* mpiexec -n 2 swe-solve gives the serial fields within the solver tolerance. */
+static PetscErrorCode RunMPI(const char *mpiexec)
+{
+  static char out[1 << 16];
+  char        cmd[4096];
+  int         st;
+  const char *fields[5] = {"u", "v", "eta", "u_edge", "v_edge"};
+
+  PetscFunctionBegin;
+  remove("serial.h5");
+  remove("mpi.h5");
+  st = RunTool("--resolution 150 --delta-eta 0.35,-0.1 --out serial.h5", out, sizeof(out));
+  EXPECT(st == 0, "serial run failed:\n%s", out);
+  /* a clean environment: this process is an MPI singleton whose variables would confuse a nested mpiexec */
+  snprintf(cmd, sizeof(cmd), "env -i PATH=\"%s\" HOME=\"%s\" OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 %s --oversubscribe -n 2 %s --resolution 150 --delta-eta 0.35,-0.1 --out mpi.h5 > mpi.log 2>&1", getenv("PATH") ? getenv("PATH") : "/usr/bin:/bin", getenv("HOME") ? getenv("HOME") : "/tmp", mpiexec, tool);
+  st = system(cmd);
+  EXPECT(st == 0, "'%s' failed", cmd);
+  if (!bogaz_test_failures) {
+    hid_t fa = H5Fopen("serial.h5", H5F_ACC_RDONLY, H5P_DEFAULT), fb = H5Fopen("mpi.h5", H5F_ACC_RDONLY, H5P_DEFAULT);
+    const char *scen[2] = {"/scenarios/deta_+0.350", "/scenarios/deta_-0.100"};
+    for (int k = 0; k < 2; k++) {
+      hid_t ga = H5Gopen2(fa, scen[k], H5P_DEFAULT), gb = H5Gopen2(fb, scen[k], H5P_DEFAULT);
+      for (int q = 0; q < 5; q++) {
+        hid_t   ds = H5Dopen2(ga, fields[q], H5P_DEFAULT), sp = H5Dget_space(ds);
+        hsize_t n;
+        double *a, *b, d = 0, m = 0;
+        H5Sget_simple_extent_dims(sp, &n, NULL);
+        H5Sclose(sp);
+        H5Dclose(ds);
+        PetscCall(PetscMalloc2(n, &a, n, &b));
+        PetscCall(ReadVector(ga, fields[q], (PetscInt)n, a));
+        PetscCall(ReadVector(gb, fields[q], (PetscInt)n, b));
+        for (hsize_t i = 0; i < n; i++) {
+          d = PetscMax(d, PetscAbsReal(a[i] - b[i]));
+          m = PetscMax(m, PetscAbsReal(a[i]));
+        }
+        EXPECT(d <= 1e-7 * PetscMax(m, 1e-3), "%s/%s: serial and 2-rank fields differ by %g (max %g)", scen[k], fields[q], d, m);
+        PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s/%s: max |serial - 2 ranks| = %.2e (max |field| %.3f)\n", scen[k], fields[q], d, m));
+        PetscCall(PetscFree2(a, b));
+      }
+      H5Gclose(ga);
+      H5Gclose(gb);
+    }
+    H5Fclose(fa);
+    H5Fclose(fb);
+  }
+  PetscFunctionReturn(0);
+}
+
+int main(int argc, char **argv)
+{
+  PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
+  tool = argc > 1 ? argv[1] : "swe-solve";
+  if (argc > 2) PetscCall(RunMPI(argv[2]));
+  else PetscCall(Run());
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s: %d failure(s)\n", argv[0], bogaz_test_failures));
+  PetscCall(PetscFinalize());
+  return bogaz_test_failures ? 1 : 0;
+}
