@@ -36,12 +36,23 @@ $(BUILD)/build.ninja:
 build: deps $(BUILD)/build.ninja
 	ninja -C $(BUILD)
 
-# The main job on the built-in Bosphorus data; results land in $(OUT)/.
+# The main job on the built-in Bosphorus data: mesh -> current sweep -> risk for three delta eta
+# (mean, high, orkoz) -> figures and a report in $(OUT)/.
+DEMO_DETA := 0.35 0.77 -0.20
 demo: build
 	@mkdir -p $(OUT)
 	./$(BUILD)/mesh/swe-mesh --out $(OUT)/bosphorus-mesh.h5
 	$(PYTHON) examples/plot_mesh.py $(OUT)/bosphorus-mesh.h5 --out $(OUT)/bosphorus-mesh.png
-	@echo "bogaz demo: results in $(OUT)/ (bosphorus-mesh.h5 opens in ParaView through bosphorus-mesh.xdmf; picture bosphorus-mesh.png)"
+	./$(BUILD)/solver/swe-solve --mesh $(OUT)/bosphorus-mesh.h5 --out $(OUT)/bosphorus-scenarios.h5
+	for d in $(DEMO_DETA); do \
+	  ./$(BUILD)/risk/traffic-risk --scenario $(OUT)/bosphorus-scenarios.h5 --delta-eta $$d --out $(OUT)/risk_$$(printf '%+.2f' $$d).h5 || exit 1; \
+	done
+	$(PYTHON) examples/plot_currents.py $(OUT)/bosphorus-scenarios.h5 --delta-eta 0.35 --out $(OUT)/currents_+0.35.png
+	$(PYTHON) examples/plot_currents.py $(OUT)/bosphorus-scenarios.h5 --delta-eta -0.20 --out $(OUT)/currents_-0.20.png
+	$(PYTHON) examples/plot_risk_map.py $(OUT)/risk_+0.35.geojson --out $(OUT)/risk_+0.35.png
+	$(PYTHON) examples/compare_risk.py $(OUT)/risk_*.json --out $(OUT)/risk_comparison
+	$(PYTHON) examples/demo_report.py $(OUT)
+	@echo "bogaz demo: look at $(OUT)/REPORT.md (figures and tables); scenario and risk files in $(OUT)/ (HDF5 + XDMF for ParaView, GeoJSON for QGIS)"
 
 # Every test suite (benchmarks excluded: see `make bench`).
 test: build

@@ -20,3 +20,9 @@ if python3.found()
     args : [files('test_traffic_risk_cli.py'), traffic_risk, write_scenario, meson.project_source_root() / 'data'],
     suite : ['risk', 'cli'], timeout : 600)
 endif
+
+if python3.found()
+  test('examples', python3,
+    args : [files('test_examples.py'), traffic_risk, write_scenario, meson.project_source_root() / 'examples'],
+    suite : ['examples'], timeout : 600)
+endif

@@ -1,0 +1,54 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Write the short Markdown report of `make demo`: mesh, current scenarios, risk by region and delta eta, figures."""
+import argparse
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import bogaz_files as bf  # noqa: E402
+
+TOOL = "demo_report"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("folder", help="the demo's output folder (bosphorus-scenarios.h5, risk_*.json, figures)")
+    args = ap.parse_args()
+    np, h5py, _ = bf.modules(TOOL)
+    d = args.folder
+    scen = os.path.join(d, "bosphorus-scenarios.h5")
+    lines = ["# bogaz demo: the Bosphorus", ""]
+    with h5py.File(scen, "r") as f:
+        m = f["mesh"]
+        lines += [f"Mesh: {len(m['nodes'])} nodes, {len(m['triangles'])} triangles ({bf.text(m.attrs['crs'])}); "
+                  "depth from the analytic depth model (not surveyed bathymetry).", "",
+                  "## Current scenarios (swe-solve)", "",
+                  "| Δη (m) | Newton iterations | flux (m³/s, + southward) | peak speed (m/s) | north-going share of the water (%) |",
+                  "|---|---|---|---|---|"]
+        area = None
+        for de, g in bf.scenario_list(TOOL, scen):
+            s = f["scenarios"][g]
+            u, v = s["u"][...], s["v"][...]
+            flux = np.median(s["station_flux_m3s"][...])
+            share = s["region_north_going_share"][...]
+            lines.append(f"| {de:+.2f} | {int(s.attrs['newton_iterations'])} | {flux:,.0f} | {np.hypot(u, v).max():.2f} | {100 * share.mean():.0f} |")
+    lines += ["", "![current at +0.35 m](currents_+0.35.png)", "![orkoz current at −0.20 m](currents_-0.20.png)", "",
+              "## Risk by region (traffic-risk)", ""]
+    md = os.path.join(d, "risk_comparison.md")
+    if os.path.exists(md):
+        with open(md) as f:
+            lines += [f.read().strip(), ""]
+    lines += ["![risk against Δη](risk_comparison.png)", "![risk map at +0.35 m](risk_+0.35.png)", "",
+              "The ship runs use the LOS-PID autopilot with the pilot handling error ε; the study's "
+              "manoeuvre decider is selectable (`--autopilot study`) but does not yet keep a perfect pilot "
+              "in lane (see README). Expected accidents are IWRAP-style candidates × IALA causation factors."]
+    out = os.path.join(d, "REPORT.md")
+    with open(out + ".tmp", "w") as f:
+        f.write("\n".join(lines) + "\n")
+    os.replace(out + ".tmp", out)
+    print(f"{TOOL}: wrote {out}")
+
+
+if __name__ == "__main__":
+    main()
