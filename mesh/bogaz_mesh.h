@@ -195,6 +195,13 @@ PetscErrorCode BogazMeshWriteXDMF(BogazMesh mesh, const char xdmf_path[], const 
                                   const char *const field_path[], const char *const field_name[],
                                   const BogazFieldLocation field_loc[]);
 
+/* Scalar attributes (string as UTF-8, float64, int64) and a list of UTF-8 strings on an HDF5
+   object; errors name the attribute. Not collective. */
+PetscErrorCode BogazH5WriteAttrString(hid_t obj, const char name[], const char value[]);
+PetscErrorCode BogazH5WriteAttrReal(hid_t obj, const char name[], PetscReal value);
+PetscErrorCode BogazH5WriteAttrInt(hid_t obj, const char name[], long long value);
+PetscErrorCode BogazH5WriteAttrStrings(hid_t obj, const char name[], PetscInt n, const char *const values[]);
+
 /* Atomic file creation: create "<path>.tmp-<pid>" for writing (HDF5), and later commit it by
    rename or discard it. */
 PetscErrorCode BogazH5CreateTemp(const char path[], char tmp[], size_t tmplen, hid_t *file);
@@ -237,6 +244,11 @@ int BogazToolSplitArgs(int argc, char **argv, const struct option *longopts, int
 PetscErrorCode BogazToolInitialize(const char tool[]);
 /* PetscFinalize and the process exit status for an error code (0, or 1..125). */
 int BogazToolFinalize(PetscErrorCode ierr);
+/* The main() of every bogaz tool: split the arguments, initialise PETSc with the help line,
+   install the error handler, call run(argc, argv) on the tool's own arguments, finalise, and
+   return the exit status. */
+int BogazToolMain(int argc, char **argv, const struct option *longopts, const char tool[], const char help[],
+                  PetscErrorCode (*run)(int, char **));
 /* Strict number parsing for option values: the whole string must be a finite number
    (and, for the ranged form, within [lo, hi]). Errors name the option and the value. */
 PetscErrorCode BogazParseReal(const char opt[], const char s[], PetscReal lo, PetscReal hi, PetscReal *v);

@@ -13,7 +13,7 @@ static hid_t IntMemType(void) { return sizeof(PetscInt) == 8 ? H5T_NATIVE_INT64 
 
 /* ------------------------------------------------------------ attributes */
 
-static PetscErrorCode WriteStringAttr(hid_t obj, const char name[], const char value[])
+PetscErrorCode BogazH5WriteAttrString(hid_t obj, const char name[], const char value[])
 {
   hid_t type = H5Tcopy(H5T_C_S1), space = H5Screate(H5S_SCALAR), attr;
 
@@ -29,7 +29,7 @@ static PetscErrorCode WriteStringAttr(hid_t obj, const char name[], const char v
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode WriteIntAttr(hid_t obj, const char name[], long long value)
+PetscErrorCode BogazH5WriteAttrInt(hid_t obj, const char name[], long long value)
 {
   hid_t space = H5Screate(H5S_SCALAR), attr = H5Acreate2(obj, name, H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT);
 
@@ -41,7 +41,20 @@ static PetscErrorCode WriteIntAttr(hid_t obj, const char name[], long long value
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode WriteStringArrayAttr(hid_t obj, const char name[], PetscInt n, const char *const values[])
+PetscErrorCode BogazH5WriteAttrReal(hid_t obj, const char name[], PetscReal value)
+{
+  hid_t  space = H5Screate(H5S_SCALAR), attr = H5Acreate2(obj, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT);
+  double v     = (double)value;
+
+  PetscFunctionBegin;
+  BZ_H5CHECK(attr, PETSC_COMM_SELF, "cannot create attribute %s", name);
+  BZ_H5CHECK(H5Awrite(attr, H5T_NATIVE_DOUBLE, &v), PETSC_COMM_SELF, "cannot write attribute %s", name);
+  H5Aclose(attr);
+  H5Sclose(space);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazH5WriteAttrStrings(hid_t obj, const char name[], PetscInt n, const char *const values[])
 {
   hsize_t dim = (hsize_t)n;
   hid_t   type = H5Tcopy(H5T_C_S1), space = H5Screate_simple(1, &dim, NULL), attr;
@@ -169,11 +182,11 @@ PetscErrorCode BogazMeshWriteHDF5(BogazMesh m, hid_t file)
   PetscCheck(H5Lexists(file, "mesh", H5P_DEFAULT) <= 0, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONGSTATE, "the file already has a /mesh group");
   g = H5Gcreate2(file, "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   BZ_H5CHECK(g, PETSC_COMM_SELF, "cannot create group /mesh");
-  PetscCall(WriteIntAttr(g, "format_version", BOGAZ_MESH_FORMAT_VERSION));
-  PetscCall(WriteStringAttr(g, "crs", m->crs));
-  PetscCall(WriteStringAttr(g, "units", "m"));
-  PetscCall(WriteStringAttr(g, "provenance", m->provenance ? m->provenance : ""));
-  PetscCall(WriteStringAttr(g, "boundary_tag_legend", "1 wall, 2 open-north, 3 open-south"));
+  PetscCall(BogazH5WriteAttrInt(g, "format_version", BOGAZ_MESH_FORMAT_VERSION));
+  PetscCall(BogazH5WriteAttrString(g, "crs", m->crs));
+  PetscCall(BogazH5WriteAttrString(g, "units", "m"));
+  PetscCall(BogazH5WriteAttrString(g, "provenance", m->provenance ? m->provenance : ""));
+  PetscCall(BogazH5WriteAttrString(g, "boundary_tag_legend", "1 wall, 2 open-north, 3 open-south"));
   PetscCall(WriteDataset(g, "nodes", PETSC_FALSE, m->nv, 2, m->xy));
   PetscCall(WriteDataset(g, "triangles", PETSC_TRUE, m->nt, 3, m->tri));
   PetscCall(WriteDataset(g, "boundary_edges", PETSC_TRUE, m->nb, 2, m->bedge));
@@ -185,7 +198,7 @@ PetscErrorCode BogazMeshWriteHDF5(BogazMesh m, hid_t file)
     hid_t ds;
     PetscCall(WriteDataset(g, "triangle_region", PETSC_TRUE, m->nt, 0, m->tregion));
     ds = H5Dopen2(g, "triangle_region", H5P_DEFAULT);
-    PetscCall(WriteStringArrayAttr(ds, "region_names", m->nregion, (const char *const *)m->rname));
+    PetscCall(BogazH5WriteAttrStrings(ds, "region_names", m->nregion, (const char *const *)m->rname));
     H5Dclose(ds);
   }
   H5Gclose(g);
@@ -361,8 +374,8 @@ PetscErrorCode BogazMeshSave(BogazMesh m, const char path[])
   if (rank == 0) {
     PetscErrorCode ierr;
     PetscCall(BogazH5CreateTemp(path, tmp, sizeof(tmp), &file));
-    ierr = WriteStringAttr(file, "bogaz_format", "bogaz-mesh");
-    if (!ierr) ierr = WriteIntAttr(file, "bogaz_format_version", BOGAZ_MESH_FORMAT_VERSION);
+    ierr = BogazH5WriteAttrString(file, "bogaz_format", "bogaz-mesh");
+    if (!ierr) ierr = BogazH5WriteAttrInt(file, "bogaz_format_version", BOGAZ_MESH_FORMAT_VERSION);
     if (!ierr) ierr = BogazMeshWriteHDF5(m, file);
     if (ierr) {
       PetscCall(BogazH5Discard(&file, tmp));
@@ -426,8 +439,8 @@ PetscErrorCode BogazFieldWriteHDF5(BogazMesh m, hid_t group, const char name[], 
   PetscFunctionBegin;
   PetscCall(WriteDataset(group, name, PETSC_FALSE, FieldLength(m, loc), 0, values));
   ds = H5Dopen2(group, name, H5P_DEFAULT);
-  PetscCall(WriteStringAttr(ds, "location", FieldLocationName(loc)));
-  PetscCall(WriteStringAttr(ds, "units", units ? units : ""));
+  PetscCall(BogazH5WriteAttrString(ds, "location", FieldLocationName(loc)));
+  PetscCall(BogazH5WriteAttrString(ds, "units", units ? units : ""));
   H5Dclose(ds);
   PetscFunctionReturn(0);
 }

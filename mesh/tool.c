@@ -140,3 +140,20 @@ PetscErrorCode BogazParseRealList(const char opt[], const char s[], PetscReal lo
   *n = k;
   PetscFunctionReturn(0);
 }
+
+int BogazToolMain(int argc, char **argv, const struct option *longopts, const char tool[], const char help[], PetscErrorCode (*run)(int, char **))
+{
+  int            targc, pargc;
+  char         **targv, **pargv;
+  PetscErrorCode ierr;
+
+  if (BogazToolSplitArgs(argc, argv, longopts, &targc, &targv, &pargc, &pargv)) return 1;
+  ierr = PetscInitialize(&pargc, &pargv, NULL, help);
+  if (ierr) return 1;
+  ierr = BogazToolInitialize(tool);
+  if (!ierr) ierr = run(targc, targv);
+  ierr = BogazToolFinalize(ierr);
+  free(targv);
+  free(pargv);
+  return ierr;
+}

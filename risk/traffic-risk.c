@@ -280,27 +280,6 @@ static PetscErrorCode WriteDouble(hid_t g, const char *name, PetscInt n, PetscIn
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode WriteAttr(hid_t g, const char *name, const char *s, const PetscReal *x)
-{
-  hid_t as = H5Screate(H5S_SCALAR), at;
-
-  PetscFunctionBegin;
-  if (s) {
-    hid_t ts = H5Tcopy(H5T_C_S1);
-    H5Tset_size(ts, strlen(s) + 1);
-    H5Tset_cset(ts, H5T_CSET_UTF8);
-    at = H5Acreate2(g, name, ts, as, H5P_DEFAULT, H5P_DEFAULT);
-    H5Awrite(at, ts, s);
-    H5Tclose(ts);
-  } else {
-    at = H5Acreate2(g, name, H5T_IEEE_F64LE, as, H5P_DEFAULT, H5P_DEFAULT);
-    H5Awrite(at, H5T_NATIVE_DOUBLE, x);
-  }
-  H5Aclose(at);
-  H5Sclose(as);
-  PetscFunctionReturn(0);
-}
-
 /* Results in HDF5 (format "bogaz-risk" version 1, README): /risk with per-region tables. */
 static PetscErrorCode H5Write(const char path[], Report *R, RiskStudy study)
 {
@@ -313,18 +292,17 @@ static PetscErrorCode H5Write(const char path[], Report *R, RiskStudy study)
   PetscFunctionBegin;
   PetscCall(BogazH5CreateTemp(path, tmp, sizeof(tmp), &f));
   g = H5Gcreate2(f, "risk", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  PetscCall(WriteAttr(f, "bogaz_format", "bogaz-risk", NULL));
-  v = 1;
-  PetscCall(WriteAttr(f, "bogaz_format_version", NULL, &v));
-  PetscCall(WriteAttr(g, "scenario", R->scenario, NULL));
-  PetscCall(WriteAttr(g, "delta_eta_m", NULL, &R->deta));
-  PetscCall(WriteAttr(g, "method", R->method, NULL));
-  PetscCall(WriteAttr(g, "shape", R->shape, NULL));
-  PetscCall(WriteAttr(g, "traffic", R->traffic, NULL));
-  PetscCall(WriteAttr(g, "autopilot", R->autopilot, NULL));
-  PetscCall(WriteAttr(g, "transits_per_year", NULL, &R->Q));
+  PetscCall(BogazH5WriteAttrString(f, "bogaz_format", "bogaz-risk"));
+  PetscCall(BogazH5WriteAttrInt(f, "bogaz_format_version", 1));
+  PetscCall(BogazH5WriteAttrString(g, "scenario", R->scenario));
+  PetscCall(BogazH5WriteAttrReal(g, "delta_eta_m", R->deta));
+  PetscCall(BogazH5WriteAttrString(g, "method", R->method));
+  PetscCall(BogazH5WriteAttrString(g, "shape", R->shape));
+  PetscCall(BogazH5WriteAttrString(g, "traffic", R->traffic));
+  PetscCall(BogazH5WriteAttrString(g, "autopilot", R->autopilot));
+  PetscCall(BogazH5WriteAttrReal(g, "transits_per_year", R->Q));
   v = (PetscReal)R->runs;
-  PetscCall(WriteAttr(g, "runs", NULL, &v));
+  PetscCall(BogazH5WriteAttrReal(g, "runs", v));
   {
     /* region names as one newline-separated attribute, in region order */
     size_t len = 1;
@@ -335,7 +313,7 @@ static PetscErrorCode H5Write(const char path[], Report *R, RiskStudy study)
       PetscCall(PetscStrlcat(all, R->names[r], len));
       if (r + 1 < n) PetscCall(PetscStrlcat(all, "\n", len));
     }
-    PetscCall(WriteAttr(g, "region_names", all, NULL));
+    PetscCall(BogazH5WriteAttrString(g, "region_names", all));
     PetscCall(PetscFree(all));
   }
   PetscCall(PetscMalloc1(8 * n + 1, &t));
@@ -530,19 +508,4 @@ static PetscErrorCode Run(int argc, char **argv)
   PetscFunctionReturn(0);
 }
 
-int main(int argc, char **argv)
-{
-  int            targc, pargc;
-  char         **targv, **pargv;
-  PetscErrorCode ierr;
-
-  if (BogazToolSplitArgs(argc, argv, longopts, &targc, &targv, &pargc, &pargv)) return 1;
-  ierr = PetscInitialize(&pargc, &pargv, NULL, "traffic-risk: regional casualty risk (see traffic-risk --help)");
-  if (ierr) return 1;
-  ierr = BogazToolInitialize("traffic-risk");
-  if (!ierr) ierr = Run(targc, targv);
-  ierr = BogazToolFinalize(ierr);
-  free(targv);
-  free(pargv);
-  return ierr;
-}
+int main(int argc, char **argv) { return BogazToolMain(argc, argv, longopts, "traffic-risk", "traffic-risk: regional casualty risk (see traffic-risk --help)", Run); }

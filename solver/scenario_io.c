@@ -36,64 +36,6 @@ struct _p_SweScenarioWriter {
 
 /* ------------------------------------------------------------ HDF5 helpers */
 
-static PetscErrorCode AttrString(hid_t obj, const char name[], const char value[])
-{
-  hid_t type = H5Tcopy(H5T_C_S1), space = H5Screate(H5S_SCALAR), attr;
-
-  PetscFunctionBegin;
-  H5Tset_size(type, strlen(value) + 1);
-  H5Tset_cset(type, H5T_CSET_UTF8);
-  attr = H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
-  PetscCheck(attr >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot create attribute %s", name);
-  PetscCheck(H5Awrite(attr, type, value) >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot write attribute %s", name);
-  H5Aclose(attr);
-  H5Sclose(space);
-  H5Tclose(type);
-  PetscFunctionReturn(0);
-}
-
-static PetscErrorCode AttrReal(hid_t obj, const char name[], PetscReal value)
-{
-  hid_t  space = H5Screate(H5S_SCALAR), attr = H5Acreate2(obj, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT);
-  double v     = (double)value;
-
-  PetscFunctionBegin;
-  PetscCheck(attr >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot create attribute %s", name);
-  PetscCheck(H5Awrite(attr, H5T_NATIVE_DOUBLE, &v) >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot write attribute %s", name);
-  H5Aclose(attr);
-  H5Sclose(space);
-  PetscFunctionReturn(0);
-}
-
-static PetscErrorCode AttrInt(hid_t obj, const char name[], long long value)
-{
-  hid_t space = H5Screate(H5S_SCALAR), attr = H5Acreate2(obj, name, H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT);
-
-  PetscFunctionBegin;
-  PetscCheck(attr >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot create attribute %s", name);
-  PetscCheck(H5Awrite(attr, H5T_NATIVE_LLONG, &value) >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot write attribute %s", name);
-  H5Aclose(attr);
-  H5Sclose(space);
-  PetscFunctionReturn(0);
-}
-
-static PetscErrorCode AttrStrings(hid_t obj, const char name[], PetscInt n, char *const values[])
-{
-  hsize_t dim = (hsize_t)n;
-  hid_t   type = H5Tcopy(H5T_C_S1), space = H5Screate_simple(1, &dim, NULL), attr;
-
-  PetscFunctionBegin;
-  H5Tset_size(type, H5T_VARIABLE);
-  H5Tset_cset(type, H5T_CSET_UTF8);
-  attr = H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
-  PetscCheck(attr >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot create attribute %s", name);
-  PetscCheck(H5Awrite(attr, type, values) >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot write attribute %s", name);
-  H5Aclose(attr);
-  H5Sclose(space);
-  H5Tclose(type);
-  PetscFunctionReturn(0);
-}
-
 /* A 1-D table that is not a mesh field (one value per station or region), with location and units. */
 static PetscErrorCode Table(hid_t g, const char name[], const char location[], PetscInt n, const PetscReal v[], const char units[])
 {
@@ -108,8 +50,8 @@ static PetscErrorCode Table(hid_t g, const char name[], const char location[], P
   for (PetscInt i = 0; i < n; i++) buf[i] = (double)v[i];
   if (n > 0) PetscCheck(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf) >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot write dataset %s", name);
   PetscCall(PetscFree(buf));
-  PetscCall(AttrString(ds, "location", location));
-  PetscCall(AttrString(ds, "units", units));
+  PetscCall(BogazH5WriteAttrString(ds, "location", location));
+  PetscCall(BogazH5WriteAttrString(ds, "units", units));
   H5Dclose(ds);
   H5Sclose(space);
   PetscFunctionReturn(0);
@@ -223,7 +165,7 @@ static PetscErrorCode WriteLevel(SweScenarioWriter w, hid_t g, const Level *l)
   PetscCall(Table(g, "region_north_going_share", "region", w->nreg, peak + 2 * w->nreg, "1"));
   if (w->nst > 0) {
     hid_t ds = H5Dopen2(g, "station_flux_m3s", H5P_DEFAULT);
-    PetscCall(AttrStrings(ds, "station_names", w->nst, w->sname));
+    PetscCall(BogazH5WriteAttrStrings(ds, "station_names", w->nst, (const char *const *)w->sname));
     H5Dclose(ds);
   }
   PetscCall(BogazMeshGetRegions(w->mesh, &nreg, &treg, &rnames));
@@ -231,7 +173,7 @@ static PetscErrorCode WriteLevel(SweScenarioWriter w, hid_t g, const Level *l)
     const char *names[3] = {"region_peak_speed_ms", "region_mean_speed_ms", "region_north_going_share"};
     for (PetscInt k = 0; k < 3; k++) {
       hid_t ds = H5Dopen2(g, names[k], H5P_DEFAULT);
-      PetscCall(AttrStrings(ds, "region_names", w->nreg, (char *const *)rnames));
+      PetscCall(BogazH5WriteAttrStrings(ds, "region_names", w->nreg, rnames));
       H5Dclose(ds);
     }
   }
@@ -248,27 +190,27 @@ static PetscErrorCode WriteParams(hid_t g, SweSolver s)
   char             solver[256];
 
   PetscFunctionBegin;
-  PetscCall(AttrReal(g, "eta_north_m", s->eta_north));
-  PetscCall(AttrReal(g, "eta_south_m", s->eta_south));
-  PetscCall(AttrReal(g, "wind_speed_ms", s->wind_speed));
-  PetscCall(AttrReal(g, "wind_from_deg", s->wind_from));
-  PetscCall(AttrReal(g, "g_ms2", p->g));
-  PetscCall(AttrReal(g, "rho_kg_m3", p->rho));
-  PetscCall(AttrReal(g, "viscosity_m2s", p->nu));
-  PetscCall(AttrString(g, "friction", p->friction));
-  PetscCall(AttrReal(g, "friction_coefficient", !strcmp(p->friction, "manning") ? p->manning_n : (!strcmp(p->friction, "linear") ? p->linear_drag : (!strcmp(p->friction, "none") ? 0 : p->cf))));
-  PetscCall(AttrReal(g, "drag_coefficient", p->cf));
-  PetscCall(AttrReal(g, "manning_n", p->manning_n));
-  PetscCall(AttrReal(g, "linear_drag_ms", p->linear_drag));
-  PetscCall(AttrInt(g, "coriolis", p->coriolis ? 1 : 0));
-  PetscCall(AttrReal(g, "coriolis_f_s", p->coriolis ? p->f : 0));
-  PetscCall(AttrInt(g, "advection", p->advection ? 1 : 0));
-  PetscCall(AttrString(g, "water_column", p->column));
-  PetscCall(AttrReal(g, "upper_layer_thickness_m", p->upper_thickness));
-  PetscCall(AttrReal(g, "h_min_m", p->h_min));
-  PetscCall(AttrReal(g, "rho_air_kg_m3", p->rho_air));
-  PetscCall(AttrReal(g, "wind_drag_coefficient", p->wind_cd));
-  PetscCall(AttrString(g, "discretisation", p->discretisation));
+  PetscCall(BogazH5WriteAttrReal(g, "eta_north_m", s->eta_north));
+  PetscCall(BogazH5WriteAttrReal(g, "eta_south_m", s->eta_south));
+  PetscCall(BogazH5WriteAttrReal(g, "wind_speed_ms", s->wind_speed));
+  PetscCall(BogazH5WriteAttrReal(g, "wind_from_deg", s->wind_from));
+  PetscCall(BogazH5WriteAttrReal(g, "g_ms2", p->g));
+  PetscCall(BogazH5WriteAttrReal(g, "rho_kg_m3", p->rho));
+  PetscCall(BogazH5WriteAttrReal(g, "viscosity_m2s", p->nu));
+  PetscCall(BogazH5WriteAttrString(g, "friction", p->friction));
+  PetscCall(BogazH5WriteAttrReal(g, "friction_coefficient", !strcmp(p->friction, "manning") ? p->manning_n : (!strcmp(p->friction, "linear") ? p->linear_drag : (!strcmp(p->friction, "none") ? 0 : p->cf))));
+  PetscCall(BogazH5WriteAttrReal(g, "drag_coefficient", p->cf));
+  PetscCall(BogazH5WriteAttrReal(g, "manning_n", p->manning_n));
+  PetscCall(BogazH5WriteAttrReal(g, "linear_drag_ms", p->linear_drag));
+  PetscCall(BogazH5WriteAttrInt(g, "coriolis", p->coriolis ? 1 : 0));
+  PetscCall(BogazH5WriteAttrReal(g, "coriolis_f_s", p->coriolis ? p->f : 0));
+  PetscCall(BogazH5WriteAttrInt(g, "advection", p->advection ? 1 : 0));
+  PetscCall(BogazH5WriteAttrString(g, "water_column", p->column));
+  PetscCall(BogazH5WriteAttrReal(g, "upper_layer_thickness_m", p->upper_thickness));
+  PetscCall(BogazH5WriteAttrReal(g, "h_min_m", p->h_min));
+  PetscCall(BogazH5WriteAttrReal(g, "rho_air_kg_m3", p->rho_air));
+  PetscCall(BogazH5WriteAttrReal(g, "wind_drag_coefficient", p->wind_cd));
+  PetscCall(BogazH5WriteAttrString(g, "discretisation", p->discretisation));
   PetscCall(SNESGetType(s->snes, &st));
   PetscCall(SNESGetKSP(s->snes, &ksp));
   PetscCall(KSPGetPC(ksp, &pc));
@@ -280,8 +222,8 @@ static PetscErrorCode WriteParams(hid_t g, SweSolver s)
     PetscCall(PCGetType(pc, &pt));
     PetscCall(PetscSNPrintf(solver, sizeof(solver), "snes %s, ksp %s, pc %s%s%s", st, kt, pt, mst ? ", " : "", mst ? mst : ""));
   }
-  PetscCall(AttrString(g, "solver_type", solver));
-  PetscCall(AttrInt(g, "unknowns", s->ndof));
+  PetscCall(BogazH5WriteAttrString(g, "solver_type", solver));
+  PetscCall(BogazH5WriteAttrInt(g, "unknowns", s->ndof));
   PetscFunctionReturn(0);
 }
 
@@ -298,8 +240,8 @@ static PetscErrorCode Commit(SweScenarioWriter w, const char name[], GroupWriter
     char  tmp[PETSC_MAX_PATH_LEN];
     hid_t f, sg = -1, src = -1, g = -1;
     PetscCall(BogazH5CreateTemp(w->path, tmp, sizeof(tmp), &f));
-    ierr = AttrString(f, "bogaz_format", "bogaz-scenario");
-    if (!ierr) ierr = AttrInt(f, "bogaz_format_version", BOGAZ_SCENARIO_FORMAT_VERSION);
+    ierr = BogazH5WriteAttrString(f, "bogaz_format", "bogaz-scenario");
+    if (!ierr) ierr = BogazH5WriteAttrInt(f, "bogaz_format_version", BOGAZ_SCENARIO_FORMAT_VERSION);
     if (!ierr) ierr = BogazMeshWriteHDF5(w->mesh, f);
     if (!ierr) {
       sg = H5Gcreate2(f, "scenarios", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -425,14 +367,14 @@ static PetscErrorCode WriteSteady(SweScenarioWriter w, hid_t g, void *ctx)
   SweSolver  s = c->s;
 
   PetscFunctionBegin;
-  PetscCall(AttrString(g, "kind", "steady"));
-  PetscCall(AttrReal(g, "delta_eta_m", s->eta_north - s->eta_south));
+  PetscCall(BogazH5WriteAttrString(g, "kind", "steady"));
+  PetscCall(BogazH5WriteAttrReal(g, "delta_eta_m", s->eta_north - s->eta_south));
   PetscCall(WriteParams(g, s));
-  PetscCall(AttrInt(g, "newton_iterations", s->its));
-  PetscCall(AttrReal(g, "final_residual", s->fnorm));
-  PetscCall(AttrReal(g, "initial_residual", s->fnorm0));
-  PetscCall(AttrInt(g, "converged", 1));
-  PetscCall(AttrReal(g, "seconds", c->seconds));
+  PetscCall(BogazH5WriteAttrInt(g, "newton_iterations", s->its));
+  PetscCall(BogazH5WriteAttrReal(g, "final_residual", s->fnorm));
+  PetscCall(BogazH5WriteAttrReal(g, "initial_residual", s->fnorm0));
+  PetscCall(BogazH5WriteAttrInt(g, "converged", 1));
+  PetscCall(BogazH5WriteAttrReal(g, "seconds", c->seconds));
   PetscCall(WriteLevel(w, g, &w->last));
   PetscFunctionReturn(0);
 }
@@ -484,13 +426,13 @@ static PetscErrorCode WriteTransient(SweScenarioWriter w, hid_t g, void *ctx)
   PetscReal *times, seconds = *(PetscReal *)ctx;
 
   PetscFunctionBegin;
-  PetscCall(AttrString(g, "kind", "transient"));
-  PetscCall(AttrString(g, "event", w->ev ? w->ev->name : ""));
-  PetscCall(AttrReal(g, "delta_eta_m", w->nlev ? w->lev[0].deta : 0));
+  PetscCall(BogazH5WriteAttrString(g, "kind", "transient"));
+  PetscCall(BogazH5WriteAttrString(g, "event", w->ev ? w->ev->name : ""));
+  PetscCall(BogazH5WriteAttrReal(g, "delta_eta_m", w->nlev ? w->lev[0].deta : 0));
   PetscCall(WriteParams(g, w->ts));
-  PetscCall(AttrReal(g, "time_step_s", w->ev ? w->ev->dt : 0));
-  PetscCall(AttrInt(g, "converged", 1));
-  PetscCall(AttrReal(g, "seconds", seconds));
+  PetscCall(BogazH5WriteAttrReal(g, "time_step_s", w->ev ? w->ev->dt : 0));
+  PetscCall(BogazH5WriteAttrInt(g, "converged", 1));
+  PetscCall(BogazH5WriteAttrReal(g, "seconds", seconds));
   PetscCall(PetscMalloc1(w->nlev + 1, &times));
   for (PetscInt k = 0; k < w->nlev; k++) {
     char  name[32];
@@ -499,10 +441,10 @@ static PetscErrorCode WriteTransient(SweScenarioWriter w, hid_t g, void *ctx)
     PetscCall(PetscSNPrintf(name, sizeof(name), "t%06d", (int)k));
     sub = H5Gcreate2(g, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     PetscCheck(sub >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot create group %s", name);
-    PetscCall(AttrReal(sub, "time_s", w->lev[k].t));
-    PetscCall(AttrReal(sub, "delta_eta_m", w->lev[k].deta));
-    PetscCall(AttrReal(sub, "wind_speed_ms", w->lev[k].wind));
-    PetscCall(AttrReal(sub, "wind_from_deg", w->lev[k].wind_from));
+    PetscCall(BogazH5WriteAttrReal(sub, "time_s", w->lev[k].t));
+    PetscCall(BogazH5WriteAttrReal(sub, "delta_eta_m", w->lev[k].deta));
+    PetscCall(BogazH5WriteAttrReal(sub, "wind_speed_ms", w->lev[k].wind));
+    PetscCall(BogazH5WriteAttrReal(sub, "wind_from_deg", w->lev[k].wind_from));
     PetscCall(WriteLevel(w, sub, &w->lev[k]));
     H5Gclose(sub);
   }

@@ -328,19 +328,4 @@ static PetscErrorCode Run(int argc, char **argv)
   PetscFunctionReturn(0);
 }
 
-int main(int argc, char **argv)
-{
-  int            targc, pargc;
-  char         **targv, **pargv;
-  PetscErrorCode ierr;
-
-  if (BogazToolSplitArgs(argc, argv, longopts, &targc, &targv, &pargc, &pargv)) return 1;
-  ierr = PetscInitialize(&pargc, &pargv, NULL, "swe-solve: shallow-water currents of a strait (see swe-solve --help)");
-  if (ierr) return 1;
-  ierr = BogazToolInitialize("swe-solve");
-  if (!ierr) ierr = Run(targc, targv);
-  ierr = BogazToolFinalize(ierr);
-  free(targv);
-  free(pargv);
-  return ierr;
-}
+int main(int argc, char **argv) { return BogazToolMain(argc, argv, longopts, "swe-solve", "swe-solve: shallow-water currents of a strait (see swe-solve --help)", Run); }

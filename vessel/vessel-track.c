@@ -183,19 +183,4 @@ static PetscErrorCode Run(int argc, char **argv)
   PetscFunctionReturn(0);
 }
 
-int main(int argc, char **argv)
-{
-  int            targc, pargc;
-  char         **targv, **pargv;
-  PetscErrorCode ierr;
-
-  if (BogazToolSplitArgs(argc, argv, longopts, &targc, &targv, &pargc, &pargv)) return 1;
-  ierr = PetscInitialize(&pargc, &pargv, NULL, "vessel-track: one transit (see vessel-track --help)");
-  if (ierr) return 1;
-  ierr = BogazToolInitialize("vessel-track");
-  if (!ierr) ierr = Run(targc, targv);
-  ierr = BogazToolFinalize(ierr);
-  free(targv);
-  free(pargv);
-  return ierr;
-}
+int main(int argc, char **argv) { return BogazToolMain(argc, argv, longopts, "vessel-track", "vessel-track: one transit (see vessel-track --help)", Run); }

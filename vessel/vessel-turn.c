@@ -203,19 +203,4 @@ static PetscErrorCode Run(int argc, char **argv)
   PetscFunctionReturn(0);
 }
 
-int main(int argc, char **argv)
-{
-  int            targc, pargc;
-  char         **targv, **pargv;
-  PetscErrorCode ierr;
-
-  if (BogazToolSplitArgs(argc, argv, longopts, &targc, &targv, &pargc, &pargv)) return 1;
-  ierr = PetscInitialize(&pargc, &pargv, NULL, "vessel-turn: standard manoeuvres (see vessel-turn --help)");
-  if (ierr) return 1;
-  ierr = BogazToolInitialize("vessel-turn");
-  if (!ierr) ierr = Run(targc, targv);
-  ierr = BogazToolFinalize(ierr);
-  free(targv);
-  free(pargv);
-  return ierr;
-}
+int main(int argc, char **argv) { return BogazToolMain(argc, argv, longopts, "vessel-turn", "vessel-turn: standard manoeuvres (see vessel-turn --help)", Run); }

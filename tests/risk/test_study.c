@@ -24,7 +24,7 @@ static PetscErrorCode Runner(void *ctx, PetscInt dir, PetscInt region, PetscReal
   for (PetscInt k = 0; k <= NCHECK; k++) run->x[k] = x_in + s * (k + 1) * drift / (NCHECK + 1);
   run->contact      = PETSC_FALSE;
   run->exit_heading = dir == RISK_NORTH ? 0 : PETSC_PI;
-  run->exit_sog     = 5 + loa / 200;
+  run->exit_stw     = 5 + loa / 200;
   run->mean_sog     = 5 + loa / 200;
   return 0;
 }

@@ -127,31 +127,6 @@ PetscErrorCode UniformCurrentArrays(BogazMesh mesh, PetscReal cu, PetscReal cv, 
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode WriteStringAttr(hid_t obj, const char name[], const char value[])
-{
-  hid_t type = H5Tcopy(H5T_C_S1), space = H5Screate(H5S_SCALAR), attr;
-
-  PetscFunctionBegin;
-  H5Tset_size(type, strlen(value) + 1);
-  attr = H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
-  PetscCheck(attr >= 0 && H5Awrite(attr, type, value) >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot write attribute %s", name);
-  H5Aclose(attr);
-  H5Sclose(space);
-  H5Tclose(type);
-  PetscFunctionReturn(0);
-}
-
-static PetscErrorCode WriteRealAttr(hid_t obj, const char name[], double value)
-{
-  hid_t space = H5Screate(H5S_SCALAR), attr = H5Acreate2(obj, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT);
-
-  PetscFunctionBegin;
-  PetscCheck(attr >= 0 && H5Awrite(attr, H5T_NATIVE_DOUBLE, &value) >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot write attribute %s", name);
-  H5Aclose(attr);
-  H5Sclose(space);
-  PetscFunctionReturn(0);
-}
-
 static PetscErrorCode WriteLevel(BogazMesh mesh, hid_t g, const ScenarioSpec *s, PetscInt k)
 {
   PetscInt   nv;
@@ -177,7 +152,7 @@ PetscErrorCode ScenarioFileWrite(BogazMesh mesh, const char path[], PetscInt n, 
   PetscFunctionBegin;
   file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   PetscCheck(file >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot create %s", path);
-  PetscCall(WriteStringAttr(file, "bogaz_format", "bogaz-scenario"));
+  PetscCall(BogazH5WriteAttrString(file, "bogaz_format", "bogaz-scenario"));
   {
     hid_t space = H5Screate(H5S_SCALAR);
     vi          = H5Acreate2(file, "bogaz_format_version", H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT);
@@ -190,9 +165,9 @@ PetscErrorCode ScenarioFileWrite(BogazMesh mesh, const char path[], PetscInt n, 
   for (PetscInt i = 0; i < n; i++) {
     const ScenarioSpec *s = &specs[i];
     hid_t               g = H5Gcreate2(sg, s->name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    PetscCall(WriteStringAttr(g, "kind", s->nlev > 1 ? "transient" : "steady"));
-    PetscCall(WriteRealAttr(g, "delta_eta_m", s->delta_eta));
-    PetscCall(WriteStringAttr(g, "source", "analytic along-channel current (vessel tests), not a solver result"));
+    PetscCall(BogazH5WriteAttrString(g, "kind", s->nlev > 1 ? "transient" : "steady"));
+    PetscCall(BogazH5WriteAttrReal(g, "delta_eta_m", s->delta_eta));
+    PetscCall(BogazH5WriteAttrString(g, "source", "analytic along-channel current (vessel tests), not a solver result"));
     if (s->nlev <= 1) PetscCall(WriteLevel(mesh, g, s, 0));
     else {
       hsize_t dim = (hsize_t)s->nlev;
@@ -205,7 +180,7 @@ PetscErrorCode ScenarioFileWrite(BogazMesh mesh, const char path[], PetscInt n, 
         hid_t lg;
         PetscCall(PetscSNPrintf(lev, sizeof(lev), "t%06" PetscInt_FMT, k));
         lg = H5Gcreate2(g, lev, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-        PetscCall(WriteRealAttr(lg, "time_s", s->time[k]));
+        PetscCall(BogazH5WriteAttrReal(lg, "time_s", s->time[k]));
         PetscCall(WriteLevel(mesh, lg, s, k));
         H5Gclose(lg);
       }
