@@ -24,7 +24,7 @@ struct _p_RiskStrait {
   PetscInt        nbend, *bend_region;
   PetscReal      *bend_dist[2];
   PetscReal       speed[2]; /* calm-water speeds, m/s */
-  PetscInt        nship;
+  PetscInt        nship, next_slot;
   PetscReal       ship_loa[MAXSHIPS];
   Ship            ship[MAXSHIPS];
   char            autopilot[64];
@@ -137,13 +137,18 @@ static PetscErrorCode GetShip(RiskStrait R, PetscReal loa, Ship *ship)
       *ship = R->ship[i];
       PetscFunctionReturn(0);
     }
-  PetscCheck(R->nship < MAXSHIPS, R->comm, PETSC_ERR_ARG_OUTOFRANGE, "more than %d ship lengths in one study", MAXSHIPS);
-  PetscCall(ShipCreate(PETSC_COMM_SELF, &R->ship[R->nship]));
-  PetscCall(ShipSetLOA(R->ship[R->nship], loa));
-  PetscCall(ShipSetFromOptions(R->ship[R->nship]));
-  PetscCall(ShipSetUp(R->ship[R->nship]));
-  R->ship_loa[R->nship] = loa;
-  *ship                 = R->ship[R->nship++];
+  {
+    /* sampled methods draw a new length for every ship: once the cache is full, slots are
+       reused in turn (the discretised method's few LOA nodes always stay cached) */
+    PetscInt k = R->nship < MAXSHIPS ? R->nship++ : (R->next_slot++ % MAXSHIPS);
+    if (R->ship[k]) PetscCall(ShipDestroy(&R->ship[k]));
+    PetscCall(ShipCreate(PETSC_COMM_SELF, &R->ship[k]));
+    PetscCall(ShipSetLOA(R->ship[k], loa));
+    PetscCall(ShipSetFromOptions(R->ship[k]));
+    PetscCall(ShipSetUp(R->ship[k]));
+    R->ship_loa[k] = loa;
+    *ship          = R->ship[k];
+  }
   PetscFunctionReturn(0);
 }
 

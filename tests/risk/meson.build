@@ -26,3 +26,8 @@ if python3.found()
     args : [files('test_examples.py'), traffic_risk, write_scenario, meson.project_source_root() / 'examples'],
     suite : ['examples'], timeout : 600)
 endif
+
+if get_option('benchmarks')
+  benchmark('bench_traffic_risk', find_program('bench_traffic_risk.sh'), args : [swe_solve, traffic_risk],
+    suite : 'risk', timeout : 1200)
+endif

@@ -72,6 +72,15 @@ with tempfile.TemporaryDirectory() as tmp:
         except ImportError:
             expect(False, "Debian's python3-h5py is needed")
 
+    # the sampled method through the real ship model: a new length for every ship
+    r = subprocess.run([tool, "--scenario", scen, "--delta-eta", "0.35", "--method", "lhs", "--samples", "100",
+                        "--out", os.path.join(tmp, "mc.h5"), "--json"], capture_output=True, text=True, timeout=600)
+    ok = r.returncode == 0
+    if ok:
+        mc = json.loads(r.stdout)
+        ok = mc["method"] == "lhs" and all(x["grounding_interval"][0] is not None for x in mc["regions"])
+    expect(ok, f"LHS run with 100 ships per direction and intervals: exit {r.returncode} {r.stderr.strip()[:200]}")
+
     outs = [out, base + ".json", base + ".csv", base + ".geojson"]
     for o in outs:
         if os.path.exists(o):

@@ -184,7 +184,8 @@ static PetscErrorCode RunMPI(const char *mpiexec)
   st = RunTool("--resolution 150 --delta-eta 0.35,-0.1 --out serial.h5", out, sizeof(out));
   EXPECT(st == 0, "serial run failed:\n%s", out);
   /* a clean environment: this process is an MPI singleton whose variables would confuse a nested mpiexec */
-  snprintf(cmd, sizeof(cmd), "env -i PATH=\"%s\" HOME=\"%s\" OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 %s --oversubscribe -n 2 %s --resolution 150 --delta-eta 0.35,-0.1 --out mpi.h5 > mpi.log 2>&1", getenv("PATH") ? getenv("PATH") : "/usr/bin:/bin", getenv("HOME") ? getenv("HOME") : "/tmp", mpiexec, tool);
+  /* the sanitizers' settings pass through (under ASan, leak checking of MPI's start-up is off) */
+  snprintf(cmd, sizeof(cmd), "env -i PATH=\"%s\" HOME=\"%s\" ASAN_OPTIONS=\"%s\" UBSAN_OPTIONS=\"%s\" OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 %s --oversubscribe -n 2 %s --resolution 150 --delta-eta 0.35,-0.1 --out mpi.h5 > mpi.log 2>&1", getenv("PATH") ? getenv("PATH") : "/usr/bin:/bin", getenv("HOME") ? getenv("HOME") : "/tmp", getenv("ASAN_OPTIONS") ? getenv("ASAN_OPTIONS") : "", getenv("UBSAN_OPTIONS") ? getenv("UBSAN_OPTIONS") : "", mpiexec, tool);
   st = system(cmd);
   EXPECT(st == 0, "'%s' failed", cmd);
   if (!bogaz_test_failures) {
