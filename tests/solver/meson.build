@@ -23,3 +23,7 @@ if get_option('benchmarks')
   benchmark('bench_sweep', swe_solve, args : ['--out', 'bench-sweep.h5'], suite : 'solver',
             workdir : meson.current_build_dir(), timeout : 900)
 endif
+
+if python3.found()
+  test('test_event', python3, args : [files('test_event.py'), swe_solve], suite : ['solver', 'cli'], timeout : 600)
+endif

@@ -1,0 +1,72 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""A transient orkoz event through swe-solve: delta eta drops below zero under a southerly wind.
+
+The event starts from the steady state of its first row (checked against a steady solve), its
+time levels are written as the format says, and the flux through the strait reverses.
+Run: test_event.py SWE_SOLVE
+"""
+import os
+import subprocess
+import sys
+import tempfile
+
+solve = sys.argv[1]
+failures, count = [], 0
+
+
+def expect(cond, what):
+    global count
+    count += 1
+    print(("ok   " if cond else "FAIL ") + what)
+    if not cond:
+        failures.append(what)
+
+
+try:
+    import h5py
+    import numpy as np
+except ImportError:
+    print("FAIL Debian's python3-h5py and python3-numpy are needed")
+    sys.exit(1)
+
+with tempfile.TemporaryDirectory() as tmp:
+    ev = os.path.join(tmp, "orkoz.txt")
+    with open(ev, "w") as f:
+        f.write("# orkoz: delta eta falls below zero under a southerly wind\n"
+                "name orkoz\ntime_step_s 300\noutput_every_s 1800\n"
+                "0     0.35  0  180\n7200  -0.15 15 180\n14400 -0.15 15 180\n")
+    out, steady = os.path.join(tmp, "ev.h5"), os.path.join(tmp, "st.h5")
+    r = subprocess.run([solve, "--resolution", "150", "--event", ev, "--out", out], capture_output=True, text=True, timeout=600)
+    expect(r.returncode == 0, f"event run: exit {r.returncode} {r.stderr.strip()[:200]}")
+    r2 = subprocess.run([solve, "--resolution", "150", "--delta-eta", "0.35", "--out", steady], capture_output=True, text=True, timeout=600)
+    expect(r2.returncode == 0, f"steady run: exit {r2.returncode} {r2.stderr.strip()[:200]}")
+    if r.returncode == 0 and r2.returncode == 0:
+        with h5py.File(out, "r") as f, h5py.File(steady, "r") as s:
+            names = list(f["scenarios"])
+            expect(len(names) == 1 and f["scenarios"][names[0]].attrs["kind"] in (b"transient", "transient"), f"one transient scenario ({names})")
+            g = f["scenarios"][names[0]]
+            t = g["time_s"][...]
+            levels = sorted(k for k in g if len(k) == 7 and k[0] == "t" and k[1:].isdigit())
+            expect(len(levels) == len(t) and t[0] == 0 and t[-1] == 14400 and np.all(np.diff(t) > 0),
+                   f"time levels 0..14400 s, increasing, one subgroup each ({len(t)} times, {len(levels)} groups)")
+            flux = [g[k]["station_flux_m3s"][...] for k in levels]
+            share = [g[k]["region_north_going_share"][...] for k in levels]
+            st = s["scenarios"]["deta_+0.350"]
+            expect(np.allclose(g[levels[0]]["u"][...], st["u"][...], rtol=0, atol=1e-6 * np.abs(st["u"][...]).max()),
+                   "the first level is the steady state of the first row (u to 1e-6 of its peak)")
+            expect(flux[0].min() > 0 and flux[-1].max() < 0,
+                   f"the flux through every station reverses: {flux[0].min():.0f} -> {flux[-1].max():.0f} m^3/s")
+            expect(np.median(share[-1]) > 0.5 and np.median(share[0]) < 0.2,
+                   f"north-going share of the regions: median {np.median(share[0]):.2f} -> {np.median(share[-1]):.2f}")
+            expect(abs(float(g[levels[-1]].attrs["wind_speed_ms"]) - 15) < 1e-9 and abs(float(g[levels[-1]].attrs["delta_eta_m"]) + 0.15) < 1e-9,
+                   "the last level carries the forcing of the last row")
+    bad = os.path.join(tmp, "bad.txt")
+    with open(bad, "w") as f:
+        f.write("name x\n0 0.35\n100 3.5\n")
+    r = subprocess.run([solve, "--resolution", "150", "--event", bad, "--out", os.path.join(tmp, "bad.h5")], capture_output=True, text=True, timeout=120)
+    expect(1 <= r.returncode <= 127 and ("2 m" in r.stderr or "delta" in r.stderr.lower()), f"event with |delta eta| > 2 m refused: {r.stderr.strip()[:160]}")
+    expect(not os.path.exists(os.path.join(tmp, "bad.h5")), "no file from the refused event")
+
+print(f"transient event: {count - len(failures)} of {count} checks pass")
+sys.exit(1 if failures else 0)
