@@ -266,15 +266,7 @@ static PetscErrorCode WriteDouble(hid_t g, const char *name, PetscInt n, PetscIn
   PetscFunctionBegin;
   PetscCheck(ds >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot create dataset %s", name);
   PetscCheck(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot write dataset %s", name);
-  {
-    hid_t ts = H5Tcopy(H5T_C_S1), as = H5Screate(H5S_SCALAR), at;
-    H5Tset_size(ts, strlen(units) + 1);
-    at = H5Acreate2(ds, "units", ts, as, H5P_DEFAULT, H5P_DEFAULT);
-    H5Awrite(at, ts, units);
-    H5Aclose(at);
-    H5Sclose(as);
-    H5Tclose(ts);
-  }
+  PetscCall(BogazH5WriteAttrString(ds, "units", units));
   H5Dclose(ds);
   H5Sclose(sp);
   PetscFunctionReturn(0);
@@ -286,7 +278,7 @@ static PetscErrorCode H5Write(const char path[], Report *R, RiskStudy study)
   char             tmp[PETSC_MAX_PATH_LEN];
   hid_t            f, g;
   PetscInt         n = R->nreg, nloa;
-  PetscReal       *t, bal[2][3], v;
+  PetscReal       *t, bal[2][3];
   const PetscReal *edges, *pg, *po;
 
   PetscFunctionBegin;
@@ -301,8 +293,7 @@ static PetscErrorCode H5Write(const char path[], Report *R, RiskStudy study)
   PetscCall(BogazH5WriteAttrString(g, "traffic", R->traffic));
   PetscCall(BogazH5WriteAttrString(g, "autopilot", R->autopilot));
   PetscCall(BogazH5WriteAttrReal(g, "transits_per_year", R->Q));
-  v = (PetscReal)R->runs;
-  PetscCall(BogazH5WriteAttrReal(g, "runs", v));
+  PetscCall(BogazH5WriteAttrInt(g, "runs", (long long)R->runs));
   {
     /* region names as one newline-separated attribute, in region order */
     size_t len = 1;
