@@ -225,16 +225,24 @@ PetscErrorCode RiskStudySetMonitor(RiskStudy study, RiskMonitorFn fn, void *ctx)
 /* A real strait: geometry, a current scenario and the vessel module's ships               */
 /* ------------------------------------------------------------------------------------- */
 typedef struct _p_RiskStrait *RiskStrait;
+typedef struct _p_BogazCurrent *BogazCurrent; /* the vessel module's current field */
 /* Regions, stations and checklines (wet part, depth across from the scenario's mesh, lane
-   crossings) from a strait folder, the current of the scenario with the given delta eta (m),
-   bends for failure-to-turn grounding. Runs use the vessel module: the ship of the run's LOA
+   crossings) from a strait folder, the current of the scenario named `name` (NULL or "": the
+   one with the given delta eta, m), bends for failure-to-turn grounding. Runs use the vessel module: the ship of the run's LOA
    (options -ship_*), the autopilot with the pilot errors (-ap_*), the traffic's calm-water
    speeds. Each region's run starts on its entrance station, on the route's heading at the
    calm-water speed, or (-risk_fit_entrance) with the heading and speed fitted to the previous
    region's exits. */
-PetscErrorCode RiskStraitCreate(MPI_Comm comm, const char geometry[], const char scenario[], PetscReal delta_eta,
+PetscErrorCode RiskStraitCreate(MPI_Comm comm, const char geometry[], const char scenario[], const char name[], PetscReal delta_eta,
                                 const RiskTraffic *traffic, RiskStrait *strait);
 PetscErrorCode RiskStraitSetAutopilot(RiskStrait strait, const char type[]);
+/* For a transient scenario: the time (s, on the scenario's clock) at which the traffic enters
+   the strait. A region's runs start when a ship entering then reaches the region's entrance
+   station at the direction's calm-water speed, and sail on through the changing field. */
+PetscErrorCode RiskStraitSetEntryTime(RiskStrait strait, PetscReal t);
+PetscErrorCode RiskStraitGetCurrent(RiskStrait strait, BogazCurrent *cur);
+/* Chainage from the first station to the last, m. */
+PetscErrorCode RiskStraitGetLength(RiskStrait strait, PetscReal *length);
 /* Give the study the strait's regions, bends and runner. */
 PetscErrorCode RiskStraitSetUpStudy(RiskStrait strait, RiskStudy study);
 /* The strait's geometry (borrowed). */

@@ -28,6 +28,7 @@ struct _p_RiskStrait {
   PetscReal       ship_loa[MAXSHIPS];
   Ship            ship[MAXSHIPS];
   char            autopilot[64];
+  PetscReal       t_entry; /* transient scenarios: when the traffic enters the strait, s */
 };
 
 #define MAXLINE_R 64
@@ -213,6 +214,12 @@ static PetscErrorCode Run(void *ctx, PetscInt dir, PetscInt r, PetscReal loa, Pe
   spec.tmax       = 3 * (s1 - s0 + 150) / R->speed[dir] + 600;
   spec.heading0   = heading; /* NAN in the first region: the route's heading */
   spec.speed0     = stw;     /* NAN in the first region: the calm-water speed */
+  /* the field as a ship entering at t_entry meets it on reaching this region's entrance */
+  {
+    PetscInt  s_in = dir == RISK_NORTH ? r : r + 1, s_first = dir == RISK_NORTH ? 0 : R->nstation - 1;
+    PetscReal ahead = PetscAbsReal(R->station[s_in].chainage - R->station[s_first].chainage);
+    PetscCall(BogazCurrentSetTimeShift(R->cur, R->t_entry + ahead / R->speed[dir]));
+  }
   PetscCall(ShipTransitRun(ship, ap, R->cur, R->route[dir], R->geom, &spec, &res));
   for (PetscInt k = 0; k < nc; k++) {
     PetscInt gi = R->check_of[r * MAXLINE_R + (dir == RISK_NORTH ? k : nc - 1 - k)];
@@ -245,7 +252,7 @@ static PetscErrorCode Run(void *ctx, PetscInt dir, PetscInt r, PetscReal loa, Pe
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode RiskStraitCreate(MPI_Comm comm, const char geometry[], const char scenario[], PetscReal delta_eta, const RiskTraffic *traffic, RiskStrait *strait)
+PetscErrorCode RiskStraitCreate(MPI_Comm comm, const char geometry[], const char scenario[], const char name[], PetscReal delta_eta, const RiskTraffic *traffic, RiskStrait *strait)
 {
   RiskStrait       R;
   const BogazLine *nb, *sb, *mp;
@@ -256,7 +263,8 @@ PetscErrorCode RiskStraitCreate(MPI_Comm comm, const char geometry[], const char
   R->comm = comm;
   *strait = R;
   PetscCall(BogazGeometryLoad(comm, geometry, &R->geom));
-  PetscCall(BogazCurrentCreateFromScenario(comm, scenario, delta_eta, &R->cur));
+  if (name && name[0]) PetscCall(BogazCurrentCreateFromScenarioName(comm, scenario, name, &R->cur));
+  else PetscCall(BogazCurrentCreateFromScenario(comm, scenario, delta_eta, &R->cur));
   PetscCall(BogazGeometryGetRoute(R->geom, "northbound", &nb));
   PetscCall(BogazGeometryGetRoute(R->geom, "southbound", &sb));
   PetscCall(ShipRouteCreate(nb->n, nb->xy, &R->route[RISK_NORTH]));
@@ -317,6 +325,28 @@ PetscErrorCode RiskStraitSetAutopilot(RiskStrait R, const char type[])
 {
   PetscFunctionBegin;
   PetscCall(PetscStrncpy(R->autopilot, type ? type : "", sizeof(R->autopilot)));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStraitSetEntryTime(RiskStrait R, PetscReal t)
+{
+  PetscFunctionBegin;
+  PetscCheck(!PetscIsInfOrNanReal(t), R->comm, PETSC_ERR_ARG_OUTOFRANGE, "entry time is not a finite number");
+  R->t_entry = t;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStraitGetLength(RiskStrait R, PetscReal *length)
+{
+  PetscFunctionBegin;
+  *length = PetscAbsReal(R->station[R->nstation - 1].chainage - R->station[0].chainage);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStraitGetCurrent(RiskStrait R, BogazCurrent *cur)
+{
+  PetscFunctionBegin;
+  *cur = R->cur;
   PetscFunctionReturn(0);
 }
 

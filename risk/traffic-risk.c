@@ -2,6 +2,7 @@
 /* traffic-risk: regional collision and ramming/grounding risk of the strait's traffic under one current scenario. */
 #include "bogaz_mesh.h"
 #include "bogaz_risk.h"
+#include "bogaz_vessel.h"
 
 #include <errno.h>
 #include <getopt.h>
@@ -18,6 +19,8 @@
 static const struct option longopts[] = {
   {"scenario", required_argument, NULL, 's'},
   {"delta-eta", required_argument, NULL, 'd'},
+  {"scenario-name", required_argument, NULL, 'N'},
+  {"time", required_argument, NULL, 'T'},
   {"traffic", required_argument, NULL, 't'},
   {"geometry", required_argument, NULL, 'g'},
   {"method", required_argument, NULL, 'm'},
@@ -39,6 +42,9 @@ static void Usage(FILE *fp)
               "Regional collision and ramming/grounding risk of the strait's traffic under one current scenario.\n\n"
               "  --scenario FILE    scenario file of swe-solve (default bosphorus-scenarios.h5)\n"
               "  --delta-eta M      the scenario's sea-level difference, m (default 0.35)\n"
+              "  --scenario-name S  choose the scenario by its name instead, e.g. event_orkoz (a transient event)\n"
+              "  --time S           transient scenarios: when the traffic enters the strait, s on the event's\n"
+              "                     clock (default its start); ships sail on through the changing field\n"
               "  --traffic FILE     traffic description (default %s/bosphorus/traffic.json)\n"
               "  --geometry DIR     strait folder (default %s/bosphorus)\n"
               "  --method NAME      discrete (the reference study's propagation), montecarlo or lhs (default discrete)\n"
@@ -111,8 +117,8 @@ typedef struct {
   PetscInt                nreg;
   const RiskRegionResult *res;
   const char *const      *names;
-  const char             *scenario, *method, *shape, *traffic, *autopilot;
-  PetscReal               deta, Q;
+  const char             *scenario, *name, *kind, *method, *shape, *traffic, *autopilot;
+  PetscReal               deta, entry_time, Q; /* entry_time NAN for a steady scenario */
   BogazGeometry           geom;
   PetscInt64              runs;
   double                  seconds;
@@ -143,7 +149,11 @@ static PetscErrorCode JsonWrite(FILE *fp, void *ctx)
   PetscFunctionBegin;
   fprintf(fp, "{\n  \"format\": \"bogaz-risk-summary\", \"format_version\": 1,\n  \"scenario\": ");
   JsonString(fp, R->scenario);
-  fprintf(fp, ", \"delta_eta_m\": %.6g, \"method\": \"%s\", \"shape\": \"%s\", \"autopilot\": ", (double)R->deta, R->method, R->shape);
+  fprintf(fp, ", \"scenario_name\": ");
+  JsonString(fp, R->name);
+  fprintf(fp, ", \"scenario_kind\": \"%s\", \"entry_time_s\": ", R->kind);
+  JsonNumber(fp, R->entry_time);
+  fprintf(fp, ",\n  \"delta_eta_m\": %.6g, \"method\": \"%s\", \"shape\": \"%s\", \"autopilot\": ", (double)R->deta, R->method, R->shape);
   JsonString(fp, R->autopilot);
   fprintf(fp, ", \"traffic\": ");
   JsonString(fp, R->traffic);
@@ -287,7 +297,10 @@ static PetscErrorCode H5Write(const char path[], Report *R, RiskStudy study)
   PetscCall(BogazH5WriteAttrString(f, "bogaz_format", "bogaz-risk"));
   PetscCall(BogazH5WriteAttrInt(f, "bogaz_format_version", 1));
   PetscCall(BogazH5WriteAttrString(g, "scenario", R->scenario));
+  PetscCall(BogazH5WriteAttrString(g, "scenario_name", R->name));
+  PetscCall(BogazH5WriteAttrString(g, "scenario_kind", R->kind));
   PetscCall(BogazH5WriteAttrReal(g, "delta_eta_m", R->deta));
+  if (R->entry_time == R->entry_time) PetscCall(BogazH5WriteAttrReal(g, "entry_time_s", R->entry_time));
   PetscCall(BogazH5WriteAttrString(g, "method", R->method));
   PetscCall(BogazH5WriteAttrString(g, "shape", R->shape));
   PetscCall(BogazH5WriteAttrString(g, "traffic", R->traffic));
@@ -358,7 +371,9 @@ static PetscErrorCode PrintTable(Report *R)
   PetscInt  order[64];
 
   PetscFunctionBegin;
-  printf("traffic-risk: %s, delta eta %+.3f m, %s method (%s shape), %s autopilot, Q = %.0f transits/year, %lld runs, %.1f s\n\n", R->scenario, (double)R->deta, R->method, R->shape, R->autopilot, (double)R->Q, (long long)R->runs, R->seconds);
+  printf("traffic-risk: %s", R->scenario);
+  if (R->entry_time == R->entry_time) printf(" (%s, traffic entering at %.0f s)", R->name, (double)R->entry_time);
+  printf(", delta eta %+.3f m, %s method (%s shape), %s autopilot, Q = %.0f transits/year, %lld runs, %.1f s\n\n", (double)R->deta, R->method, R->shape, R->autopilot, (double)R->Q, (long long)R->runs, R->seconds);
   printf("%-2s %-48s %11s %9s %9s %9s %9s %9s %9s\n", "", "region", "xi", "Lambda N", "Lambda S", "head-on", "overtake", "no-turn", "ground");
   printf("%-2s %-48s %11s %9s %9s %9s %9s %9s %9s\n", "", "", "(1/yr^2)", "(1/yr)", "(1/yr)", "(acc/yr)", "(acc/yr)", "(acc/yr)", "(acc/yr)");
   for (PetscInt r = 0; r < R->nreg; r++) {
@@ -394,7 +409,9 @@ static PetscErrorCode Run(int argc, char **argv)
 {
   char        scenario[PETSC_MAX_PATH_LEN] = "bosphorus-scenarios.h5", traffic_path[PETSC_MAX_PATH_LEN] = BOGAZ_DATADIR "/bosphorus/traffic.json";
   char        geometry[PETSC_MAX_PATH_LEN] = BOGAZ_DATADIR "/bosphorus", out[PETSC_MAX_PATH_LEN] = "risk.h5", autopilot[64] = "los-pid";
-  PetscReal   deta = 0.35, q = -1;
+  PetscReal   deta = 0.35, q = -1, t_entry = NAN;
+  char        sname[64] = "";
+  PetscBool   deta_set = PETSC_FALSE;
   PetscInt    bins[4] = {6, 5, 5, 3}, nsamp = 2000, seed = 20031994;
   PetscBool   json = PETSC_FALSE;
   RiskMethod  method = RISK_METHOD_DISCRETE;
@@ -414,7 +431,15 @@ static PetscErrorCode Run(int argc, char **argv)
   while ((c = getopt_long(argc, argv, ":h", longopts, NULL)) != -1) {
     switch (c) {
     case 's': PetscCall(PetscStrncpy(scenario, optarg, sizeof(scenario))); break;
-    case 'd': PetscCall(BogazParseReal("--delta-eta", optarg, -2, 2, &deta)); break;
+    case 'd':
+      PetscCall(BogazParseReal("--delta-eta", optarg, -2, 2, &deta));
+      deta_set = PETSC_TRUE;
+      break;
+    case 'N':
+      PetscCheck(optarg[0] && strlen(optarg) < sizeof(sname), PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "--scenario-name: '%s' is not a scenario name", optarg);
+      PetscCall(PetscStrncpy(sname, optarg, sizeof(sname)));
+      break;
+    case 'T': PetscCall(BogazParseReal("--time", optarg, -1e9, 1e9, &t_entry)); break;
     case 't': PetscCall(PetscStrncpy(traffic_path, optarg, sizeof(traffic_path))); break;
     case 'g': PetscCall(PetscStrncpy(geometry, optarg, sizeof(geometry))); break;
     case 'm': PetscCall(RiskMethodFromName(optarg, &method)); break;
@@ -447,8 +472,26 @@ static PetscErrorCode Run(int argc, char **argv)
   }
   PetscCall(RiskTrafficLoad(traffic_path, &traffic));
   if (q > 0) PetscCall(RiskTrafficSetTransits(&traffic, q));
-  PetscCall(RiskStraitCreate(PETSC_COMM_WORLD, geometry, scenario, deta, &traffic, &strait));
+  PetscCheck(!(deta_set && sname[0]), PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "--delta-eta and --scenario-name both choose the scenario: give one");
+  PetscCall(PetscMemzero(&rep, sizeof(rep)));
+  PetscCall(RiskStraitCreate(PETSC_COMM_WORLD, geometry, scenario, sname, deta, &traffic, &strait));
   if (autopilot[0]) PetscCall(RiskStraitSetAutopilot(strait, autopilot));
+  {
+    BogazCurrent cur;
+    PetscReal    t0, t1;
+    PetscCall(RiskStraitGetCurrent(strait, &cur));
+    PetscCall(BogazCurrentGetInfo(cur, &rep.name, &rep.kind, &t0, &t1));
+    if (!strcmp(rep.kind, "transient")) {
+      PetscReal       len, vmin = PetscMin(traffic.speed_kn[RISK_NORTH], traffic.speed_kn[RISK_SOUTH]) * 1852.0 / 3600.0;
+      if (!(t_entry == t_entry)) t_entry = t0;
+      PetscCheck(t_entry >= t0 && t_entry <= t1, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "--time %.1f s is outside scenario %s, which runs from %.1f s to %.1f s", (double)t_entry, rep.name, (double)t0, (double)t1);
+      PetscCall(RiskStraitSetEntryTime(strait, t_entry));
+      PetscCall(RiskStraitGetLength(strait, &len));
+      if (rank == 0 && t_entry + len / vmin > t1)
+        fprintf(stderr, "traffic-risk: ships entering at %.0f s are still in the strait after the last level of %s (%.0f s); from then on they sail in that level's field\n", (double)t_entry, rep.name, (double)t1);
+    } else PetscCheck(!(t_entry == t_entry), PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "--time applies to transient scenarios; %s in %s is %s", rep.name, scenario, rep.kind);
+    PetscCall(BogazCurrentGetDeltaEta(cur, t_entry == t_entry ? t_entry : 0, &deta));
+  }
   PetscCall(RiskStudyCreate(PETSC_COMM_WORLD, &study));
   PetscCall(RiskStudySetTraffic(study, &traffic));
   PetscCall(RiskStraitSetUpStudy(strait, study));
@@ -462,10 +505,10 @@ static PetscErrorCode Run(int argc, char **argv)
   PetscCall(RiskStudySetMonitor(study, Monitor, &prog));
   PetscCall(RiskStudyRun(study));
 
-  PetscCall(PetscMemzero(&rep, sizeof(rep)));
   PetscCall(RiskStudyGetRegionResults(study, &rep.nreg, &rep.res));
   rep.scenario = scenario;
   rep.deta     = deta;
+  rep.entry_time = t_entry;
   rep.method   = RiskMethodName(method);
   rep.shape    = RiskShapeName(shape);
   rep.traffic  = traffic.name;

@@ -34,9 +34,19 @@ PetscErrorCode BogazCurrentSetUniform(BogazCurrent cur, PetscReal ue, PetscReal 
    all time levels of a transient scenario. Fails naming the file and listing the available
    delta_eta when none matches. Collective (every rank reads). */
 PetscErrorCode BogazCurrentCreateFromScenario(MPI_Comm comm, const char path[], PetscReal delta_eta, BogazCurrent *cur);
+/* The same, choosing the scenario by its group name under /scenarios (e.g. "event_orkoz" for a
+   transient event); fails listing the names in the file when none matches. */
+PetscErrorCode BogazCurrentCreateFromScenarioName(MPI_Comm comm, const char path[], const char name[], BogazCurrent *cur);
+/* Sample a transient current at t + shift (s) whenever asked for time t: a run that starts at
+   t = 0 then sees the field from `shift` seconds into the event. 0 by default; no effect on a
+   steady or uniform current. */
+PetscErrorCode BogazCurrentSetTimeShift(BogazCurrent cur, PetscReal shift);
 PetscErrorCode BogazCurrentDestroy(BogazCurrent *cur);
 /* Scenario name, kind ("uniform", "steady", "transient") and time span (s; 0, 0 if steady). */
 PetscErrorCode BogazCurrentGetInfo(BogazCurrent cur, const char **name, const char **kind, PetscReal *t0, PetscReal *t1);
+/* Delta eta (m) of a scenario current at time t (s): the scenario's for a steady one, linear
+   between levels (clamped to the span) for a transient one. */
+PetscErrorCode BogazCurrentGetDeltaEta(BogazCurrent cur, PetscReal t, PetscReal *deta);
 /* Mesh of a scenario current (NULL for a uniform one). Borrowed. */
 PetscErrorCode BogazCurrentGetMesh(BogazCurrent cur, BogazMesh *mesh);
 

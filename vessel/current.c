@@ -93,7 +93,7 @@ PetscErrorCode BogazCurrentDestroy(BogazCurrent *cur)
     PetscCall(PetscFree(c->ve[k]));
   }
   PetscCall(PetscFree4(c->u, c->v, c->ue, c->ve));
-  PetscCall(PetscFree(c->time));
+  PetscCall(PetscFree2(c->time, c->deta));
   PetscCall(BogazLocatorDestroy(&c->loc));
   PetscCall(BogazMeshDestroy(&c->mesh));
   PetscCall(PetscFree(c));
@@ -113,6 +113,18 @@ PetscErrorCode BogazCurrentGetInfo(BogazCurrent c, const char **name, const char
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode BogazCurrentGetDeltaEta(BogazCurrent c, PetscReal t, PetscReal *deta)
+{
+  PetscInt k = 0;
+
+  PetscFunctionBegin;
+  PetscCheck(c->kind != 0, c->comm, PETSC_ERR_ARG_WRONGSTATE, "a uniform current has no delta eta");
+  while (k + 1 < c->nlev && c->time[k + 1] <= t) k++;
+  if (k + 1 < c->nlev && t > c->time[k]) *deta = c->deta[k] + (t - c->time[k]) / (c->time[k + 1] - c->time[k]) * (c->deta[k + 1] - c->deta[k]);
+  else *deta = c->deta[k];
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode BogazCurrentGetMesh(BogazCurrent c, BogazMesh *mesh)
 {
   PetscFunctionBegin;
@@ -127,6 +139,7 @@ static PetscErrorCode ReadLevel(BogazCurrent c, hid_t g, const char where[], Pet
   PetscReal **dst[4]   = {&c->u[k], &c->v[k], &c->ue[k], &c->ve[k]};
 
   PetscFunctionBegin;
+  PetscCall(ReadRealAttr(g, where, "delta_eta_m", &c->deta[k]));
   for (int f = 0; f < 4; f++) {
     BogazFieldLocation loc = f < 2 ? BOGAZ_FIELD_NODE : BOGAZ_FIELD_EDGE;
     char               lname[16];
@@ -142,7 +155,8 @@ static PetscErrorCode ReadLevel(BogazCurrent c, hid_t g, const char where[], Pet
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode BogazCurrentCreateFromScenario(MPI_Comm comm, const char path[], PetscReal delta_eta, BogazCurrent *cur)
+/* Open the scenario of path chosen by group name (name != NULL) or by delta_eta. */
+static PetscErrorCode CreateFromScenario(MPI_Comm comm, const char path[], const char want[], PetscReal delta_eta, BogazCurrent *cur)
 {
   BogazCurrent c;
   hid_t        file, sg, g = -1;
@@ -152,7 +166,7 @@ PetscErrorCode BogazCurrentCreateFromScenario(MPI_Comm comm, const char path[], 
   const PetscInt *edge;
 
   PetscFunctionBegin;
-  PetscCheck(!PetscIsInfOrNanReal(delta_eta), comm, PETSC_ERR_ARG_OUTOFRANGE, "requested delta_eta is not a finite number");
+  PetscCheck(want || !PetscIsInfOrNanReal(delta_eta), comm, PETSC_ERR_ARG_OUTOFRANGE, "requested delta_eta is not a finite number");
   {
     htri_t ok;
     H5E_BEGIN_TRY { ok = H5Fis_hdf5(path); }
@@ -185,15 +199,17 @@ PetscErrorCode BogazCurrentCreateFromScenario(MPI_Comm comm, const char path[], 
     PetscCall(ReadRealAttr(s, where, "delta_eta_m", &de));
     {
       size_t l = strlen(avail);
-      PetscCall(PetscSNPrintf(avail + l, sizeof(avail) - l, "%s%+.3f", l ? ", " : "", (double)de));
+      if (want) PetscCall(PetscSNPrintf(avail + l, sizeof(avail) - l, "%s%s", l ? ", " : "", name));
+      else PetscCall(PetscSNPrintf(avail + l, sizeof(avail) - l, "%s%+.3f", l ? ", " : "", (double)de));
     }
-    if (PetscAbsReal(de - delta_eta) <= 1e-6 && g < 0) {
+    if ((want ? !strcmp(name, want) : PetscAbsReal(de - delta_eta) <= 1e-6) && g < 0) {
       g = s;
       PetscCall(PetscStrncpy(buf, name, sizeof(buf)));
     } else H5Gclose(s);
   }
   H5Gclose(sg);
   if (g < 0) H5Fclose(file);
+  PetscCheck(g >= 0 || !want, comm, PETSC_ERR_ARG_OUTOFRANGE, "scenario file %s has no scenario named '%s' (available: %s)", path, want, info.nlinks ? avail : "none");
   PetscCheck(g >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "scenario file %s has no scenario with delta_eta = %+.3f m (available: %s)", path, (double)delta_eta, info.nlinks ? avail : "none");
 
   PetscCall(PetscNew(&c));
@@ -211,7 +227,7 @@ PetscErrorCode BogazCurrentCreateFromScenario(MPI_Comm comm, const char path[], 
   if (!strcmp(kind, "steady")) {
     c->kind = 1;
     c->nlev = 1;
-    PetscCall(PetscMalloc1(1, &c->time));
+    PetscCall(PetscMalloc2(1, &c->time, 1, &c->deta));
     c->time[0] = 0;
     PetscCall(PetscCalloc4(1, &c->u, 1, &c->v, 1, &c->ue, 1, &c->ve));
     PetscCall(ReadLevel(c, g, where, 0));
@@ -226,7 +242,7 @@ PetscErrorCode BogazCurrentCreateFromScenario(MPI_Comm comm, const char path[], 
     H5Sget_simple_extent_dims(sp, &dim, NULL);
     PetscCheck(dim >= 1, comm, PETSC_ERR_FILE_UNEXPECTED, "%s/time_s is empty", where);
     c->nlev = (PetscInt)dim;
-    PetscCall(PetscMalloc1(c->nlev, &c->time));
+    PetscCall(PetscMalloc2(c->nlev, &c->time, c->nlev, &c->deta));
     PetscCheck(H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, c->time) >= 0, comm, PETSC_ERR_FILE_READ, "cannot read %s/time_s", where);
     H5Sclose(sp);
     H5Dclose(ds);
@@ -250,6 +266,29 @@ PetscErrorCode BogazCurrentCreateFromScenario(MPI_Comm comm, const char path[], 
   H5Fclose(file);
   PetscCall(PetscInfo(NULL, "scenario %s (%s, %" PetscInt_FMT " levels) from %s\n", c->name, kind, c->nlev, path));
   *cur = c;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazCurrentCreateFromScenario(MPI_Comm comm, const char path[], PetscReal delta_eta, BogazCurrent *cur)
+{
+  PetscFunctionBegin;
+  PetscCall(CreateFromScenario(comm, path, NULL, delta_eta, cur));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazCurrentCreateFromScenarioName(MPI_Comm comm, const char path[], const char name[], BogazCurrent *cur)
+{
+  PetscFunctionBegin;
+  PetscCheck(name && name[0], comm, PETSC_ERR_ARG_NULL, "empty scenario name");
+  PetscCall(CreateFromScenario(comm, path, name, NAN, cur));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazCurrentSetTimeShift(BogazCurrent c, PetscReal shift)
+{
+  PetscFunctionBegin;
+  PetscCheck(!PetscIsInfOrNanReal(shift), c->comm, PETSC_ERR_ARG_OUTOFRANGE, "time shift is not a finite number");
+  c->tshift = shift;
   PetscFunctionReturn(0);
 }
 
@@ -301,6 +340,7 @@ int BogazCurrentSample(BogazCurrent c, PetscReal t, PetscReal x, PetscReal y, Pe
     gb[4] = (p0[1] - p1[1]) / a2, gb[5] = (p1[0] - p0[0]) / a2;
   }
   if (c->kind == 2 && c->nlev > 1) {
+    t += c->tshift;
     if (t <= c->time[0]) k = 0, w = 0;
     else if (t >= c->time[c->nlev - 1]) k = c->nlev - 2, w = 1;
     else {

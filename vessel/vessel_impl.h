@@ -81,6 +81,8 @@ struct _p_BogazCurrent {
   BogazLocator  loc;
   PetscInt      nv, ne, nt, nlev;
   PetscReal    *time;            /* nlev */
+  PetscReal    *deta;            /* nlev: delta eta of each level, m */
+  PetscReal     tshift;          /* added to every sampling time (BogazCurrentSetTimeShift) */
   PetscReal   **u, **v, **ue, **ve; /* per level: node (nv) and edge (ne) values */
   const PetscReal *depth;
   const PetscReal *xy;

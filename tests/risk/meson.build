@@ -22,6 +22,11 @@ if python3.found()
 endif
 
 if python3.found()
+  test('traffic_risk_event', python3, args : [files('test_event_risk.py'), traffic_risk, write_scenario],
+    suite : ['risk', 'cli'], timeout : 600)
+endif
+
+if python3.found()
   test('examples', python3,
     args : [files('test_examples.py'), traffic_risk, write_scenario, meson.project_source_root() / 'examples'],
     suite : ['examples'], timeout : 600)

@@ -181,6 +181,7 @@ PetscErrorCode ScenarioFileWrite(BogazMesh mesh, const char path[], PetscInt n, 
         PetscCall(PetscSNPrintf(lev, sizeof(lev), "t%06" PetscInt_FMT, k));
         lg = H5Gcreate2(g, lev, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
         PetscCall(BogazH5WriteAttrReal(lg, "time_s", s->time[k]));
+        PetscCall(BogazH5WriteAttrReal(lg, "delta_eta_m", s->level_deta ? s->level_deta[k] : s->delta_eta));
         PetscCall(WriteLevel(mesh, lg, s, k));
         H5Gclose(lg);
       }

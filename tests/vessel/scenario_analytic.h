@@ -23,6 +23,7 @@ typedef struct {
   PetscReal delta_eta;
   PetscInt  nlev;        /* 0 or 1: steady; > 1: transient */
   PetscReal time[8];
+  const PetscReal *level_deta; /* transient: delta eta of each level, m (NULL: delta_eta for all) */
   PetscReal *u[8], *v[8], *ue[8], *ve[8]; /* borrowed */
 } ScenarioSpec;
 
