@@ -179,7 +179,9 @@ typedef struct {
   PetscReal head_on_candidates, overtaking_candidates[2];
   PetscReal accidents[4];         /* expected per year: head-on, overtaking, failure to turn at a bend (grounding
                                      cat. II), powered grounding (cat. I) */
+  PetscReal lambda_sum, accidents_sum; /* lambda of both directions; accidents of all four types */
   PetscReal xi_ci[2], lambda_ci[2][2], accidents_ci[4][2]; /* 95 % intervals (Monte Carlo; NAN otherwise) */
+  PetscReal lambda_sum_ci[2], accidents_sum_ci[2];
 } RiskRegionResult;
 
 PetscErrorCode RiskStudyCreate(MPI_Comm comm, RiskStudy *study);
@@ -208,6 +210,10 @@ PetscErrorCode RiskStudySetFromOptions(RiskStudy study);
    do not depend on the number of ranks. */
 PetscErrorCode RiskStudyRun(RiskStudy study);
 PetscErrorCode RiskStudyGetRegionResults(RiskStudy study, PetscInt *nregion, const RiskRegionResult **res);
+/* The whole strait: xi, lambda, candidates and accidents summed over the regions, with 95 %
+   intervals from the batch totals (Monte Carlo; NAN otherwise). p_ground and p_overlap are not
+   summed (NAN). */
+PetscErrorCode RiskStudyGetTotals(RiskStudy study, const RiskRegionResult **tot);
 /* Per LOA class (the study's LOA bins) and direction: probability of grounding per transit in
    each region, res[(dir * nloa + l) * nregion + r]; and the LOA bin edges. */
 PetscErrorCode RiskStudyGetClassResults(RiskStudy study, PetscInt *nloa, const PetscReal **loa_edges,

@@ -31,7 +31,7 @@ struct _p_RiskStudy {
   PetscInt64   runs;
   /* results */
   PetscReal   *loa_edges, *loa_mass, *loa_node, *beam, *draught;
-  RiskRegionResult *res;
+  RiskRegionResult *res, tot;
   PetscReal   *p_ground_class, *p_overlap_class; /* [(dir*nloa + l)*nregion + r], [(l*nloa + l')*nregion + r] */
   PetscReal    balance[2][3];
   PetscBool    fit_entrance; /* start each region's runs in the fitted exit state of the previous region */
@@ -479,6 +479,8 @@ static void Accidents(RiskStudy S, PetscInt r, PetscReal *sogmean, RiskRegionRes
   res->accidents[RISK_CAUSE_OVERTAKING] = T->causation[RISK_CAUSE_OVERTAKING] * (res->overtaking_candidates[0] + res->overtaking_candidates[1]);
   res->accidents[RISK_CAUSE_BEND]       = bend;
   res->accidents[RISK_CAUSE_GROUNDING]  = T->causation[RISK_CAUSE_GROUNDING] * (res->lambda[0] + res->lambda[1]);
+  res->lambda_sum    = res->lambda[0] + res->lambda[1];
+  res->accidents_sum = res->accidents[0] + res->accidents[1] + res->accidents[2] + res->accidents[3];
 }
 
 /* Collision, grounding and accident figures of region r from the densities dd[dir][l][k] and the
@@ -785,6 +787,7 @@ static PetscErrorCode RunDiscrete(RiskStudy S)
     S->res[r].xi_ci[0] = S->res[r].xi_ci[1] = NAN;
     for (int dir = 0; dir < 2; dir++) S->res[r].lambda_ci[dir][0] = S->res[r].lambda_ci[dir][1] = NAN;
     for (int c = 0; c < 4; c++) S->res[r].accidents_ci[c][0] = S->res[r].accidents_ci[c][1] = NAN;
+    S->res[r].lambda_sum_ci[0] = S->res[r].lambda_sum_ci[1] = S->res[r].accidents_sum_ci[0] = S->res[r].accidents_sum_ci[1] = NAN;
   }
   PetscCall(PetscFree2(sog[0], sog[1]));
   PetscCall(DensitiesDestroy(S, &dens));
@@ -825,6 +828,37 @@ static PetscErrorCode LHSPermutations(RiskStudy S, int dir, PetscInt ndim, Petsc
   PetscFunctionReturn(0);
 }
 
+/* dst += src for the additive figures of a region result. */
+static PetscErrorCode AddFigures(RiskRegionResult *dst, const RiskRegionResult *src)
+{
+  PetscFunctionBegin;
+  dst->xi += src->xi;
+  dst->head_on_candidates += src->head_on_candidates;
+  for (int dir = 0; dir < 2; dir++) {
+    dst->lambda[dir] += src->lambda[dir];
+    dst->overtaking_candidates[dir] += src->overtaking_candidates[dir];
+  }
+  for (int c = 0; c < 4; c++) dst->accidents[c] += src->accidents[c];
+  dst->lambda_sum += src->lambda_sum;
+  dst->accidents_sum += src->accidents_sum;
+  PetscFunctionReturn(0);
+}
+
+/* The strait's totals from the regions' figures; intervals NAN until a sampled method sets them. */
+static PetscErrorCode SumFigures(RiskStudy S)
+{
+  RiskRegionResult *t = &S->tot;
+
+  PetscFunctionBegin;
+  PetscCall(PetscMemzero(t, sizeof(*t)));
+  for (PetscInt r = 0; r < S->nregion; r++) PetscCall(AddFigures(t, &S->res[r]));
+  t->p_ground[0] = t->p_ground[1] = t->p_overlap = NAN;
+  t->xi_ci[0] = t->xi_ci[1] = t->lambda_sum_ci[0] = t->lambda_sum_ci[1] = t->accidents_sum_ci[0] = t->accidents_sum_ci[1] = NAN;
+  for (int dir = 0; dir < 2; dir++) t->lambda_ci[dir][0] = t->lambda_ci[dir][1] = NAN;
+  for (int c = 0; c < 4; c++) t->accidents_ci[c][0] = t->accidents_ci[c][1] = NAN;
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode RunSampled(RiskStudy S)
 {
   const RiskTraffic *T = &S->traffic;
@@ -832,6 +866,7 @@ static PetscErrorCode RunSampled(RiskStudy S)
   PetscReal          cell = PetscMax(S->cell, 4.0); /* histograms of samples need no finer cells */
   RiskDensity     ***dens[NBATCH];
   PetscReal         *pg[NBATCH], *sogsum[2], *sogw[2];
+  RiskRegionResult   btot[NBATCH];
   PetscMPIInt        rank, size;
   PetscInt           off[MAXLINE + 1];
 
@@ -932,7 +967,9 @@ static PetscErrorCode RunSampled(RiskStudy S)
   }
   for (int dir = 0; dir < 2; dir++)
     for (PetscInt q = 0; q < nl * nreg; q++) sogsum[dir][q] = sogw[dir][q] > 0 ? sogsum[dir][q] / sogw[dir][q] : NAN;
-  /* figures from all samples, and batch means for the 95 % intervals (t with NBATCH-1 dof) */
+  /* figures from all samples, and batch means for the 95 % intervals (t with NBATCH-1 dof); the
+     batches' strait totals give the totals' intervals */
+  PetscCall(PetscMemzero(btot, sizeof(btot)));
   for (PetscInt r = 0; r < nreg; r++) {
     RiskRegionResult  batch[NBATCH], *res = &S->res[r];
     RiskDensity     **all[2];
@@ -987,8 +1024,10 @@ static PetscErrorCode RunSampled(RiskStudy S)
       INTERVAL(lambda[0], res->lambda_ci[0]);
       INTERVAL(lambda[1], res->lambda_ci[1]);
       for (int c = 0; c < 4; c++) INTERVAL(accidents[c], res->accidents_ci[c]);
-#undef INTERVAL
+      INTERVAL(lambda_sum, res->lambda_sum_ci);
+      INTERVAL(accidents_sum, res->accidents_sum_ci);
     }
+    for (int b = 0; b < NBATCH; b++) PetscCall(AddFigures(&btot[b], &batch[b]));
     for (int dir = 0; dir < 2; dir++) {
       for (PetscInt l = 0; l < nl; l++) {
         for (PetscInt k = 0; k < S->region[r].ncheck; k++) PetscCall(RiskDensityDestroy(&all[dir][l][k]));
@@ -996,6 +1035,19 @@ static PetscErrorCode RunSampled(RiskStudy S)
       }
       PetscCall(PetscFree(all[dir]));
     }
+  }
+  PetscCall(SumFigures(S));
+  {
+    RiskRegionResult *res = &S->tot, *batch = btot;
+    PetscReal         m, v;
+    const PetscReal   t975 = 2.093;
+    INTERVAL(xi, res->xi_ci);
+    INTERVAL(lambda[0], res->lambda_ci[0]);
+    INTERVAL(lambda[1], res->lambda_ci[1]);
+    for (int c = 0; c < 4; c++) INTERVAL(accidents[c], res->accidents_ci[c]);
+    INTERVAL(lambda_sum, res->lambda_sum_ci);
+    INTERVAL(accidents_sum, res->accidents_sum_ci);
+#undef INTERVAL
   }
   for (int b = 0; b < NBATCH; b++) {
     PetscCall(DensitiesDestroy(S, &dens[b]));
@@ -1016,10 +1068,19 @@ PetscErrorCode RiskStudyRun(RiskStudy S)
   PetscCall(SetUpClasses(S));
   PetscCall(PetscMemzero(S->balance, sizeof(S->balance)));
   S->runs = 0;
-  if (S->method == RISK_METHOD_DISCRETE) PetscCall(RunDiscrete(S));
-  else PetscCall(RunSampled(S));
+  if (S->method == RISK_METHOD_DISCRETE) {
+    PetscCall(RunDiscrete(S));
+    PetscCall(SumFigures(S));
+  } else PetscCall(RunSampled(S));
   /* the per-class grounding probabilities are per transit of the whole direction: they add up to
      the region's */
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStudyGetTotals(RiskStudy S, const RiskRegionResult **tot)
+{
+  PetscFunctionBegin;
+  *tot = &S->tot;
   PetscFunctionReturn(0);
 }
 

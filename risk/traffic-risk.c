@@ -115,7 +115,7 @@ static PetscErrorCode WriteText(const char path[], const char *kind, PetscErrorC
 
 typedef struct {
   PetscInt                nreg;
-  const RiskRegionResult *res;
+  const RiskRegionResult *res, *tot;
   const char *const      *names;
   const char             *scenario, *name, *kind, *method, *shape, *traffic, *autopilot;
   PetscReal               deta, entry_time, Q; /* entry_time NAN for a steady scenario */
@@ -141,10 +141,52 @@ static void JsonString(FILE *fp, const char *s)
   fputc('"', fp);
 }
 
+static void JsonInterval(FILE *fp, const char *key, const PetscReal ci[2])
+{
+  fprintf(fp, "\"%s\": [", key);
+  JsonNumber(fp, ci[0]);
+  fprintf(fp, ", ");
+  JsonNumber(fp, ci[1]);
+  fprintf(fp, "]");
+}
+
+/* The figures of a region or of the whole strait, as JSON members. */
+static void JsonFigures(FILE *fp, const RiskRegionResult *x)
+{
+  fprintf(fp, "\"collision\": ");
+  JsonNumber(fp, x->xi);
+  fprintf(fp, ", ");
+  JsonInterval(fp, "collision_interval", x->xi_ci);
+  fprintf(fp, ", \"grounding\": ");
+  JsonNumber(fp, x->lambda_sum);
+  fprintf(fp, ", \"grounding_north\": ");
+  JsonNumber(fp, x->lambda[0]);
+  fprintf(fp, ", \"grounding_south\": ");
+  JsonNumber(fp, x->lambda[1]);
+  fprintf(fp, ", ");
+  JsonInterval(fp, "grounding_interval", x->lambda_sum_ci);
+  fprintf(fp, ", \"xi_over_lambda\": ");
+  JsonNumber(fp, x->lambda_sum > 0 ? x->xi / x->lambda_sum : NAN);
+  fprintf(fp, ",\n     \"accidents_total\": ");
+  JsonNumber(fp, x->accidents_sum);
+  fprintf(fp, ", ");
+  JsonInterval(fp, "accidents_total_interval", x->accidents_sum_ci);
+  fprintf(fp, ", \"accidents_per_year\": {");
+  for (int c = 0; c < 4; c++) {
+    fprintf(fp, "%s\"%s\": ", c ? ", " : "", cause_key[c]);
+    JsonNumber(fp, x->accidents[c]);
+  }
+  fprintf(fp, "}, \"accidents_interval\": {");
+  for (int c = 0; c < 4; c++) {
+    fprintf(fp, "%s", c ? ", " : "");
+    JsonInterval(fp, cause_key[c], x->accidents_ci[c]);
+  }
+  fprintf(fp, "}");
+}
+
 static PetscErrorCode JsonWrite(FILE *fp, void *ctx)
 {
-  Report   *R = (Report *)ctx;
-  PetscReal tot[6] = {0, 0, 0, 0, 0, 0};
+  Report *R = (Report *)ctx;
 
   PetscFunctionBegin;
   fprintf(fp, "{\n  \"format\": \"bogaz-risk-summary\", \"format_version\": 1,\n  \"scenario\": ");
@@ -162,58 +204,19 @@ static PetscErrorCode JsonWrite(FILE *fp, void *ctx)
     const RiskRegionResult *x = &R->res[r];
     fprintf(fp, "    {\"index\": %" PetscInt_FMT ", \"name\": ", r);
     JsonString(fp, R->names[r]);
-    fprintf(fp, ", \"collision\": ");
-    JsonNumber(fp, x->xi);
-    fprintf(fp, ", \"collision_interval\": [");
-    JsonNumber(fp, x->xi_ci[0]);
-    fprintf(fp, ", ");
-    JsonNumber(fp, x->xi_ci[1]);
-    fprintf(fp, "], \"grounding\": ");
-    JsonNumber(fp, x->lambda[0] + x->lambda[1]);
-    fprintf(fp, ", \"grounding_north\": ");
-    JsonNumber(fp, x->lambda[0]);
-    fprintf(fp, ", \"grounding_south\": ");
-    JsonNumber(fp, x->lambda[1]);
-    fprintf(fp, ", \"grounding_interval\": [");
-    JsonNumber(fp, x->lambda_ci[0][0] + x->lambda_ci[1][0]);
-    fprintf(fp, ", ");
-    JsonNumber(fp, x->lambda_ci[0][1] + x->lambda_ci[1][1]);
-    fprintf(fp, "], \"p_ground_north\": ");
+    fprintf(fp, ", \"p_ground_north\": ");
     JsonNumber(fp, x->p_ground[0]);
     fprintf(fp, ", \"p_ground_south\": ");
     JsonNumber(fp, x->p_ground[1]);
     fprintf(fp, ", \"p_overlap\": ");
     JsonNumber(fp, x->p_overlap);
-    fprintf(fp, ", \"xi_over_lambda\": ");
-    JsonNumber(fp, (x->lambda[0] + x->lambda[1]) > 0 ? x->xi / (x->lambda[0] + x->lambda[1]) : NAN);
-    fprintf(fp, ",\n     \"accidents_per_year\": {");
-    for (int c = 0; c < 4; c++) {
-      fprintf(fp, "%s\"%s\": ", c ? ", " : "", cause_key[c]);
-      JsonNumber(fp, x->accidents[c]);
-      tot[c] += x->accidents[c];
-    }
-    fprintf(fp, "}, \"accidents_interval\": {");
-    for (int c = 0; c < 4; c++) {
-      fprintf(fp, "%s\"%s\": [", c ? ", " : "", cause_key[c]);
-      JsonNumber(fp, x->accidents_ci[c][0]);
-      fprintf(fp, ", ");
-      JsonNumber(fp, x->accidents_ci[c][1]);
-      fprintf(fp, "]");
-    }
-    fprintf(fp, "}}%s\n", r + 1 < R->nreg ? "," : "");
-    tot[4] += x->xi;
-    tot[5] += x->lambda[0] + x->lambda[1];
+    fprintf(fp, ",\n     ");
+    JsonFigures(fp, x);
+    fprintf(fp, "}%s\n", r + 1 < R->nreg ? "," : "");
   }
-  fprintf(fp, "  ],\n  \"totals\": {\"collision\": ");
-  JsonNumber(fp, tot[4]);
-  fprintf(fp, ", \"grounding\": ");
-  JsonNumber(fp, tot[5]);
-  fprintf(fp, ", \"accidents_per_year\": {");
-  for (int c = 0; c < 4; c++) {
-    fprintf(fp, "%s\"%s\": ", c ? ", " : "", cause_key[c]);
-    JsonNumber(fp, tot[c]);
-  }
-  fprintf(fp, "}}\n}\n");
+  fprintf(fp, "  ],\n  \"totals\": {");
+  JsonFigures(fp, R->tot);
+  fprintf(fp, "}\n}\n");
   PetscFunctionReturn(0);
 }
 
@@ -331,6 +334,11 @@ static PetscErrorCode H5Write(const char path[], Report *R, RiskStudy study)
   COLUMN("collision_xi_hi", R->res[r].xi_ci[1], "1/year^2");
   COLUMN("grounding_lambda_north", R->res[r].lambda[0], "1/year");
   COLUMN("grounding_lambda_south", R->res[r].lambda[1], "1/year");
+  COLUMN("grounding_lambda_lo", R->res[r].lambda_sum_ci[0], "1/year (both directions)");
+  COLUMN("grounding_lambda_hi", R->res[r].lambda_sum_ci[1], "1/year (both directions)");
+  COLUMN("accidents_total_per_year", R->res[r].accidents_sum, "1/year (all types)");
+  COLUMN("accidents_total_lo", R->res[r].accidents_sum_ci[0], "1/year");
+  COLUMN("accidents_total_hi", R->res[r].accidents_sum_ci[1], "1/year");
   COLUMN("p_ground_north", R->res[r].p_ground[0], "1");
   COLUMN("p_ground_south", R->res[r].p_ground[1], "1");
   COLUMN("p_overlap", R->res[r].p_overlap, "1");
@@ -367,8 +375,8 @@ static PetscErrorCode H5Write(const char path[], Report *R, RiskStudy study)
 
 static PetscErrorCode PrintTable(Report *R)
 {
-  PetscReal tot[6] = {0, 0, 0, 0, 0, 0};
-  PetscInt  order[64];
+  const RiskRegionResult *t = R->tot;
+  PetscInt                order[64];
 
   PetscFunctionBegin;
   printf("traffic-risk: %s", R->scenario);
@@ -379,12 +387,11 @@ static PetscErrorCode PrintTable(Report *R)
   for (PetscInt r = 0; r < R->nreg; r++) {
     const RiskRegionResult *x = &R->res[r];
     printf("%-2" PetscInt_FMT " %-48.48s %11.4g %9.4g %9.4g %9.3g %9.3g %9.3g %9.3g\n", r, R->names[r], (double)x->xi, (double)x->lambda[0], (double)x->lambda[1], (double)x->accidents[0], (double)x->accidents[1], (double)x->accidents[2], (double)x->accidents[3]);
-    for (int c = 0; c < 4; c++) tot[c] += x->accidents[c];
-    tot[4] += x->xi;
-    tot[5] += x->lambda[0] + x->lambda[1];
   }
-  printf("%-2s %-48s %11.4g %19.4g %9.3g %9.3g %9.3g %9.3g\n", "", "total", (double)tot[4], (double)tot[5], (double)tot[0], (double)tot[1], (double)tot[2], (double)tot[3]);
-  printf("\nxi/Lambda (whole strait): %.4g; expected accidents per year, all types: %.3g\n", tot[5] > 0 ? (double)(tot[4] / tot[5]) : NAN, (double)(tot[0] + tot[1] + tot[2] + tot[3]));
+  printf("%-2s %-48s %11.4g %19.4g %9.3g %9.3g %9.3g %9.3g\n", "", "total", (double)t->xi, (double)t->lambda_sum, (double)t->accidents[0], (double)t->accidents[1], (double)t->accidents[2], (double)t->accidents[3]);
+  printf("\nxi/Lambda (whole strait): %.4g; expected accidents per year, all types: %.3g", t->lambda_sum > 0 ? (double)(t->xi / t->lambda_sum) : NAN, (double)t->accidents_sum);
+  if (t->accidents_sum_ci[0] == t->accidents_sum_ci[0]) printf(" (95 %% interval %.3g to %.3g)", (double)t->accidents_sum_ci[0], (double)t->accidents_sum_ci[1]);
+  printf("\n");
   /* rankings */
   for (int pass = 0; pass < 2; pass++) {
     for (PetscInt r = 0; r < R->nreg; r++) order[r] = r;
@@ -506,6 +513,7 @@ static PetscErrorCode Run(int argc, char **argv)
   PetscCall(RiskStudyRun(study));
 
   PetscCall(RiskStudyGetRegionResults(study, &rep.nreg, &rep.res));
+  PetscCall(RiskStudyGetTotals(study, &rep.tot));
   rep.scenario = scenario;
   rep.deta     = deta;
   rep.entry_time = t_entry;

@@ -3,7 +3,7 @@
 risk_test_inc = include_directories('..')
 foreach t : ['test_density', 'test_traffic', 'test_study']
   exe = executable(t, t + '.c', dependencies : bogaz_risk_dep, include_directories : risk_test_inc)
-  test(t, exe, suite : ['risk', 'unit'], workdir : meson.current_build_dir(), timeout : 120)
+  test(t, exe, suite : ['risk', 'unit'], workdir : meson.current_build_dir(), timeout : 300)
   if t == 'test_study'
     test_study_exe = exe
   endif

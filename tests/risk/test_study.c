@@ -67,6 +67,10 @@ static PetscErrorCode Setup(RiskStudy S, RiskTraffic *T, RiskRegion reg[], RiskL
   PetscFunctionReturn(0);
 }
 
+static RiskRegionResult last_tot; /* the totals of the last Study() */
+
+static PetscInt bins[4] = {3, 9, 15, 7}; /* LOA, entrance, epsilon, tau */
+
 static PetscErrorCode Study(RiskTraffic *T, RiskMethod m, RiskShape shape, PetscInt nsamp, RiskRegionResult out[NREG], PetscReal bal[2][3])
 {
   RiskStudy               S;
@@ -80,11 +84,16 @@ static PetscErrorCode Study(RiskTraffic *T, RiskMethod m, RiskShape shape, Petsc
   PetscCall(Setup(S, T, reg, st, chk));
   PetscCall(RiskStudySetMethod(S, m));
   PetscCall(RiskStudySetShape(S, shape));
-  PetscCall(RiskStudySetBins(S, 3, 9, 15, 7));
+  PetscCall(RiskStudySetBins(S, bins[0], bins[1], bins[2], bins[3]));
   if (nsamp) PetscCall(RiskStudySetSamples(S, nsamp, 7));
   PetscCall(RiskStudyRun(S));
   PetscCall(RiskStudyGetRegionResults(S, &n, &res));
   PetscCall(PetscArraycpy(out, res, NREG));
+  {
+    const RiskRegionResult *tot;
+    PetscCall(RiskStudyGetTotals(S, &tot));
+    last_tot = *tot;
+  }
   if (bal) PetscCall(RiskStudyGetBalance(S, bal));
   PetscCall(RiskStudyDestroy(&S));
   PetscFunctionReturn(0);
@@ -107,7 +116,7 @@ static PetscErrorCode Run(void)
 {
   RiskTraffic      T;
   RiskRegionResult a[NREG], b[NREG], mc[NREG];
-  PetscReal        bal[2][3];
+  PetscReal        bal[2][3], fine[2] = {0, 0};
   PetscBool        dump = PETSC_FALSE;
 
   PetscFunctionBegin;
@@ -158,6 +167,23 @@ static PetscErrorCode Run(void)
   PetscCall(Study(&T, RISK_METHOD_MONTECARLO, RISK_SHAPE_CONSTANT, 4000, mc, NULL));
   PetscCall(Study(&T, RISK_METHOD_MONTECARLO, RISK_SHAPE_CONSTANT, 4000, b, NULL));
   EXPECT(!memcmp(mc, b, sizeof(mc)), "Monte Carlo rerun with the same seed differs");
+  /* 5a. the discretised strait total converges as the entrance, epsilon and tau bins are doubled:
+     the change per doubling falls by more than 2.5 (measured: 105, 35 ships/yr of 6600, order
+     1.6-1.7); the finest level is within about 0.3 % of the limit, closer than the sampling
+     intervals below, while the default bins are 2.4 % high in total (within each region's interval) */
+  {
+    const PetscInt lv[3][4] = {{3, 9, 15, 7}, {3, 17, 29, 13}, {3, 33, 57, 25}};
+    PetscReal      lam[3];
+    for (int l = 0; l < 3; l++) {
+      PetscCall(PetscArraycpy(bins, lv[l], 4));
+      PetscCall(Study(&T, RISK_METHOD_DISCRETE, RISK_SHAPE_LINEAR, 0, b, NULL));
+      lam[l] = last_tot.lambda_sum;
+      fine[0] = last_tot.lambda_sum, fine[1] = last_tot.accidents_sum;
+    }
+    PetscCall(PetscArraycpy(bins, lv[0], 4));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "discretised total Lambda by bin level: %.4f %.4f %.4f\n", (double)lam[0], (double)lam[1], (double)lam[2]));
+    EXPECT(PetscAbsReal(lam[0] - lam[1]) > 2.5 * PetscAbsReal(lam[1] - lam[2]) && PetscAbsReal(lam[1] - lam[2]) < 0.01 * lam[2], "discretised total Lambda does not converge: %.4f %.4f %.4f", (double)lam[0], (double)lam[1], (double)lam[2]);
+  }
   /* 5. the discretised method lies inside the sampling interval of Monte Carlo and LHS */
   for (int m = RISK_METHOD_MONTECARLO; m <= RISK_METHOD_LHS; m++) {
     PetscCall(Study(&T, (RiskMethod)m, RISK_SHAPE_CONSTANT, 20000, mc, NULL));
@@ -165,8 +191,31 @@ static PetscErrorCode Run(void)
       PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s region %d: Lambda north %.2f in [%.2f, %.2f] (discretised %.2f); xi %.4g in [%.4g, %.4g] (discretised %.4g)\n", RiskMethodName((RiskMethod)m), r, (double)mc[r].lambda[0], (double)mc[r].lambda_ci[0][0], (double)mc[r].lambda_ci[0][1], (double)a[r].lambda[0], (double)mc[r].xi, (double)mc[r].xi_ci[0], (double)mc[r].xi_ci[1], (double)a[r].xi));
       for (int dir = 0; dir < 2; dir++) EXPECT(a[r].lambda[dir] >= mc[r].lambda_ci[dir][0] && a[r].lambda[dir] <= mc[r].lambda_ci[dir][1], "%s region %d dir %d: discretised Lambda %.4g outside [%.4g, %.4g]", RiskMethodName((RiskMethod)m), r, dir, (double)a[r].lambda[dir], (double)mc[r].lambda_ci[dir][0], (double)mc[r].lambda_ci[dir][1]);
       EXPECT(a[r].xi >= mc[r].xi_ci[0] && a[r].xi <= mc[r].xi_ci[1], "%s region %d: discretised xi %.4g outside [%.4g, %.4g]", RiskMethodName((RiskMethod)m), r, (double)a[r].xi, (double)mc[r].xi_ci[0], (double)mc[r].xi_ci[1]);
+      /* the interval of Lambda N + Lambda S comes from the batches' sums: by Cauchy-Schwarz it is
+         no wider than the two directions' widths added, and it contains the figure */
+      {
+        PetscReal w = mc[r].lambda_sum_ci[1] - mc[r].lambda_sum_ci[0], w0 = mc[r].lambda_ci[0][1] - mc[r].lambda_ci[0][0], w1 = mc[r].lambda_ci[1][1] - mc[r].lambda_ci[1][0];
+        EXPECT(w > 0 && w <= (w0 + w1) * (1 + 1e-12) && mc[r].lambda_sum >= mc[r].lambda_sum_ci[0] && mc[r].lambda_sum <= mc[r].lambda_sum_ci[1],
+               "%s region %d: Lambda interval [%.4g, %.4g] (width %.4g, directions %.4g + %.4g) around %.4g", RiskMethodName((RiskMethod)m), r, (double)mc[r].lambda_sum_ci[0], (double)mc[r].lambda_sum_ci[1], (double)w, (double)w0, (double)w1, (double)mc[r].lambda_sum);
+      }
+    }
+    /* the strait's totals: sums of the regions, with intervals that hold the converged
+       discretised totals (fine[], below) */
+    {
+      PetscReal xi = 0, lam = 0, acc = 0, dlam = fine[0], dacc = fine[1];
+      for (int r = 0; r < NREG; r++) {
+        xi += mc[r].xi, lam += mc[r].lambda[0] + mc[r].lambda[1], acc += mc[r].accidents[0] + mc[r].accidents[1] + mc[r].accidents[2] + mc[r].accidents[3];
+      }
+      EXPECT(PetscAbsReal(last_tot.xi - xi) <= 1e-12 * xi && PetscAbsReal(last_tot.lambda_sum - lam) <= 1e-12 * lam && PetscAbsReal(last_tot.accidents_sum - acc) <= 1e-12 * acc,
+             "%s totals: xi %.6g (regions %.6g), Lambda %.6g (%.6g), accidents %.6g (%.6g)", RiskMethodName((RiskMethod)m), (double)last_tot.xi, (double)xi, (double)last_tot.lambda_sum, (double)lam, (double)last_tot.accidents_sum, (double)acc);
+      PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s totals: Lambda %.2f in [%.2f, %.2f] (discretised %.2f); accidents %.4g in [%.4g, %.4g] (discretised %.4g)\n", RiskMethodName((RiskMethod)m), (double)lam, (double)last_tot.lambda_sum_ci[0], (double)last_tot.lambda_sum_ci[1], (double)dlam, (double)acc, (double)last_tot.accidents_sum_ci[0], (double)last_tot.accidents_sum_ci[1], (double)dacc));
+      EXPECT(dlam >= last_tot.lambda_sum_ci[0] && dlam <= last_tot.lambda_sum_ci[1], "%s: discretised total Lambda %.4g outside [%.4g, %.4g]", RiskMethodName((RiskMethod)m), (double)dlam, (double)last_tot.lambda_sum_ci[0], (double)last_tot.lambda_sum_ci[1]);
+      EXPECT(dacc >= last_tot.accidents_sum_ci[0] && dacc <= last_tot.accidents_sum_ci[1], "%s: discretised total accidents %.4g outside [%.4g, %.4g]", RiskMethodName((RiskMethod)m), (double)dacc, (double)last_tot.accidents_sum_ci[0], (double)last_tot.accidents_sum_ci[1]);
     }
   }
+  /* the discretised method gives no intervals */
+  PetscCall(Study(&T, RISK_METHOD_DISCRETE, RISK_SHAPE_LINEAR, 0, b, NULL));
+  EXPECT(!(last_tot.accidents_sum_ci[0] == last_tot.accidents_sum_ci[0]) && !(b[0].lambda_sum_ci[0] == b[0].lambda_sum_ci[0]), "discretised intervals are NaN");
   /* 6. a study without its parts is refused */
   {
     RiskStudy S;
