@@ -220,7 +220,11 @@ static PetscErrorCode CreateTS(SweSolver s, TSCtx *c, PetscReal dt, PetscReal t0
     PetscCall(TSAdaptSetType(adapt, TSADAPTNONE));
   }
   PetscCall(TSGetSNES(*ts, &snes));
-  PetscCall(SNESSetTolerances(snes, 1e-12, 1e-8, 0, 20, PETSC_DEFAULT));
+  /* a step from a state near equilibrium starts close to round-off: an absolute tolerance
+     fixed at 1e-12 can lie below the round-off floor of the residual (seen on an 80 m Bosphorus
+     mesh, floor 4e-12) and fail the line search. The steady solve's tolerance, relative to the
+     forcing, sets the scale. */
+  PetscCall(SNESSetTolerances(snes, PetscMax(1e-12, s->atol_steady), 1e-8, 0, 20, PETSC_DEFAULT));
   PetscCall(SNESGetKSP(snes, &ksp));
   PetscCall(KSPSetType(ksp, KSPPREONLY));
   PetscCall(KSPGetPC(ksp, &pc));

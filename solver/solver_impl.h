@@ -50,6 +50,7 @@ struct _p_SweSolver {
 
   PetscInt   its, nlu, maxit;
   PetscReal  rtol_ref, atol_user, rtol_user;
+  PetscReal  atol_steady; /* Newton's absolute tolerance in the last steady solve (rtol_ref x residual at rest) */
   PetscReal  fnorm, fnorm0;
   PetscReal  hist[128];
   PetscInt   nhist;

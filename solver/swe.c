@@ -541,7 +541,8 @@ PetscErrorCode SweSolverSolveSteady(SweSolver s, SweGuess guess, PetscBool *conv
     PetscCall(VecScale(s->U, -1));
     s->nlu++;
   }
-  PetscCall(SNESSetTolerances(s->snes, PetscMax(PetscMax(s->atol_user, s->rtol_ref * ref), 1e-250), s->rtol_user, 0, s->maxit, PETSC_DEFAULT));
+  s->atol_steady = PetscMax(PetscMax(s->atol_user, s->rtol_ref * ref), 1e-250);
+  PetscCall(SNESSetTolerances(s->snes, s->atol_steady, s->rtol_user, 0, s->maxit, PETSC_DEFAULT));
   PetscCall(SNESSolve(s->snes, NULL, s->U));
   PetscCall(SNESGetConvergedReason(s->snes, &reason));
   PetscCall(SNESGetIterationNumber(s->snes, &s->its));

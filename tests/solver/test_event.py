@@ -61,6 +61,19 @@ with tempfile.TemporaryDirectory() as tmp:
                    f"north-going share of the regions: median {np.median(share[0]):.2f} -> {np.median(share[-1]):.2f}")
             expect(abs(float(g[levels[-1]].attrs["wind_speed_ms"]) - 15) < 1e-9 and abs(float(g[levels[-1]].attrs["delta_eta_m"]) + 0.15) < 1e-9,
                    "the last level carries the forcing of the last row")
+    # a calm hold in the steady state: each step starts at the round-off floor of the residual
+    # (an absolute Newton tolerance of 1e-12 failed the line search here on the 80 m mesh)
+    hold = os.path.join(tmp, "hold.txt")
+    with open(hold, "w") as f:
+        f.write("name hold\ntime_step_s 600\noutput_every_s 1800\n0 0.35 0 205\n3600 0.35 0 205\n")
+    hout = os.path.join(tmp, "hold.h5")
+    r = subprocess.run([solve, "--resolution", "80", "--event", hold, "--out", hout], capture_output=True, text=True, timeout=600)
+    expect(r.returncode == 0, f"a calm hold on the 80 m mesh steps from its steady state: exit {r.returncode} {r.stderr.strip()[:200]}")
+    if r.returncode == 0:
+        with h5py.File(hout, "r") as f:
+            g = f["scenarios"]["event_hold"]
+            u0, u1 = g["t000000"]["u"][...], g["t000002"]["u"][...]
+            expect(np.abs(u1 - u0).max() <= 1e-6 * np.abs(u0).max(), f"and stays there: max |u(3600 s) - u(0)| = {np.abs(u1 - u0).max():.2e} m/s")
     bad = os.path.join(tmp, "bad.txt")
     with open(bad, "w") as f:
         f.write("name x\n0 0.35\n100 3.5\n")
