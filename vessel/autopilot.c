@@ -135,7 +135,10 @@ PetscErrorCode ShipAutopilotSetUp(ShipAutopilot ap)
   PetscCall(PetscMemzero(&ap->ops, sizeof(ap->ops)));
   PetscCall(PetscFunctionListFind(ShipAutopilotList, ap->type, &fn));
   PetscCheck(fn, PETSC_COMM_SELF, PETSC_ERR_ARG_UNKNOWN_TYPE, "unknown autopilot '%s'", ap->type);
-  if (ap->lookahead <= 0) ap->lookahead = PetscMax(6 * ap->ship->model.p.L, 800.0);
+  /* six ship lengths, but at least 300 m and at most 800 m: a destination much further than
+     that lets a course-unstable hull wander off the route between ship and destination (the
+     program is then ill-conditioned), and aims the manoeuvre across whole bends */
+  if (ap->lookahead <= 0) ap->lookahead = PetscMin(800.0, PetscMax(6 * ap->ship->model.p.L, 300.0));
   PetscCall(PetscMemzero(&ap->stats, sizeof(ap->stats)));
   ap->nhist = ap->hstart = 0;
   ap->seg   = -1;
@@ -369,58 +372,85 @@ PetscErrorCode ShipRudderProgramSolve(Ship ship, PetscReal n, const ShipState *s
 
 /* ------------------------------------------------------------------ LOS guidance + PID heading control */
 typedef struct {
-  PetscReal integral, t_last, delta_los;
+  PetscReal integral, t_last, delta_los, lead;
   PetscReal kp, td, ti; /* gain (rad/rad), derivative time (in L/U), integral time (s) */
   PetscBool started;
 } LOSData;
 
 static PetscErrorCode LOSDataInit(ShipAutopilot ap, LOSData *d)
 {
-  PetscReal delta = 4;
+  PetscReal delta = 3, lead = 1;
 
   PetscFunctionBegin;
   d->kp = 2.0, d->td = 1.0, d->ti = 300;
   PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "Line-of-sight PID heading control", "ShipAutopilot");
   PetscCall(PetscOptionsReal("-ap_los_delta", "LOS look-ahead distance (in ship lengths)", "ShipAutopilot", delta, &delta, NULL));
+  PetscCall(PetscOptionsReal("-ap_los_lead", "Lead of the route direction and turn rate ahead of the ship (in ship lengths)", "ShipAutopilot", lead, &lead, NULL));
   PetscCall(PetscOptionsReal("-ap_los_kp", "Proportional gain (rad rudder per rad course error)", "ShipAutopilot", d->kp, &d->kp, NULL));
   PetscCall(PetscOptionsReal("-ap_los_td", "Derivative time (in L/U)", "ShipAutopilot", d->td, &d->td, NULL));
   PetscCall(PetscOptionsReal("-ap_los_ti", "Integral time of the cross-track error (s)", "ShipAutopilot", d->ti, &d->ti, NULL));
   PetscOptionsEnd();
-  d->delta_los = PetscMax(delta * ap->ship->model.p.L, 400.0);
+  d->delta_los = PetscMax(delta * ap->ship->model.p.L, 300.0);
+  d->lead      = lead * ap->ship->model.p.L;
   PetscFunctionReturn(0);
 }
 
-/* Heading order of line-of-sight guidance towards the route, with the course over ground
-   corrected for the current through an integral of the cross-track error (integral LOS). */
-static PetscErrorCode LOSRudder(ShipAutopilot ap, LOSData *d, const ShipState *st, PetscReal *cmd)
+/* Heading the pilot wants on the route at heading hd: the route direction plus the crab angle
+   that holds the course over ground along it in the perceived current cp, for the speed
+   through the water Uw. */
+static inline PetscReal CrabbedHeading(PetscReal hd, const PetscReal cp[2], PetscReal Uw)
 {
-  /* line of sight: heading order = route direction half a look-ahead ahead, minus atan of the
-     cross-track error over the look-ahead; an integral of the cross-track error supplies the
-     crab angle of a steady cross current (integral LOS); PD on the heading error */
+  PetscReal cperp = cp[0] * PetscCosReal(hd) - cp[1] * PetscSinReal(hd); /* starboard component of the current */
+  return hd - PetscAsinReal(PetscMax(-0.5, PetscMin(0.5, cperp / Uw)));
+}
+
+/* Speed through the water (m/s, at least 0.5) in the perceived current cp. */
+static inline PetscReal PerceivedSpeedThroughWater(const ShipState *st, const PetscReal cp[2])
+{
+  PetscReal sp = PetscSinReal(st->psi), cq = PetscCosReal(st->psi);
+  return PetscMax(PetscSqrtReal(PetscSqr(st->u - cp[0] * sp - cp[1] * cq) + PetscSqr(st->v - cp[0] * cq + cp[1] * sp)), 0.5);
+}
+
+/* Line-of-sight guidance with the current as the pilot perceives it (cp, tau seconds late):
+   heading order = the route direction a lead ahead, plus the crab angle that holds the course
+   over ground along it in the perceived current, minus atan of the cross-track error over the
+   look-ahead; an integral of the cross-track error removes what the perception misses (a
+   delayed or sheared current, the hull's neutral rudder). PD on the heading error against the
+   turn rate the route asks for, so that the derivative does not resist a bend. The helmsman
+   applies epsilon times the order. */
+static PetscErrorCode LOSRudder(ShipAutopilot ap, LOSData *d, const ShipState *st, const PetscReal cp[2], PetscReal *cmd)
+{
   Ship      ship = ap->ship;
-  PetscReal s, e, chi_p, psi_d, err, L = ship->model.p.L, U, dt;
+  PetscReal s, e, chi_p, chi_a, chi_b, psi_d, err, L = ship->model.p.L, U, Uw, dt, r_d, len, ds = PetscMax(0.5 * L, 25.0);
 
   PetscFunctionBegin;
+  PetscCall(ShipRouteGetLength(ap->route, &len));
   ShipRouteProject(ap->route, st->x, st->y, &ap->seg, &s, &e);
-  ShipRoutePoint(ap->route, s + 0.5 * d->delta_los, NULL, &chi_p);
+  ShipRoutePoint(ap->route, s + d->lead, NULL, &chi_p);
+  ShipRoutePoint(ap->route, PetscMin(s + d->lead, len - ds) - ds, NULL, &chi_a);
+  ShipRoutePoint(ap->route, PetscMin(s + d->lead, len - ds) + ds, NULL, &chi_b);
   dt          = d->started ? st->t - d->t_last : 0;
   d->started  = PETSC_TRUE;
   d->t_last   = st->t;
   d->integral = PetscMax(-0.3, PetscMin(0.3, d->integral + dt * e / (d->delta_los * d->ti)));
-  psi_d       = chi_p - PetscAtanReal(e / d->delta_los + d->integral);
   U           = PetscMax(PetscSqrtReal(st->u * st->u + st->v * st->v), 0.5);
+  Uw          = PerceivedSpeedThroughWater(st, cp);
+  psi_d       = CrabbedHeading(chi_p, cp, Uw) - PetscAtanReal(e / d->delta_los + d->integral);
+  r_d         = ShipWrapAngle(chi_b - chi_a) / (2 * ds) * U; /* route curvature times the speed over ground */
   err         = ShipWrapAngle(psi_d - st->psi);
-  *cmd        = ap->epsilon * d->kp * (err - d->td * L / U * st->r);
+  *cmd        = ap->epsilon * d->kp * (err - d->td * L / U * (st->r - r_d));
   *cmd        = PetscMax(-ship->model.p.rudder_max, PetscMin(ship->model.p.rudder_max, *cmd));
   PetscFunctionReturn(0);
 }
 
 static PetscErrorCode LOSCommand(ShipAutopilot ap, BogazCurrent cur, PetscReal n, const ShipState *st, PetscReal *cmd)
 {
+  PetscReal cp[2];
+
   PetscFunctionBegin;
-  (void)cur;
   (void)n;
-  PetscCall(LOSRudder(ap, (LOSData *)ap->data, st, cmd));
+  PetscCall(ShipAutopilotPerceivedCurrent_Private(ap, cur, st, cp));
+  PetscCall(LOSRudder(ap, (LOSData *)ap->data, st, cp, cmd));
   PetscFunctionReturn(0);
 }
 
@@ -447,9 +477,12 @@ PetscErrorCode ShipAutopilotCreate_LOSPID(ShipAutopilot ap)
 /* ------------------------------------------------------------------ the study's manoeuvre decider */
 typedef struct {
   PetscInt  mode; /* 0 cruise, 1 manoeuvre, 2 fallback */
-  PetscReal t0, g[3], t_next, t_fallback_end;
+  PetscReal t0, g[3], t_next, t_fallback_end, t_replan;
   PetscReal psi_hold; /* heading steadied between manoeuvres, rad */
   PetscBool have_hold;
+  PetscReal pdest[2], hdest; /* destination point of the manoeuvre under way and the route heading there */
+  PetscReal replan;          /* re-planning interval during a manoeuvre, s (0: never) */
+  PetscReal turn_max;        /* largest route heading change between the ship and its destination, rad */
   LOSData   los;
 } StudyData;
 
@@ -478,23 +511,70 @@ static PetscReal HeadingLineHit(ShipRoute R, PetscReal x, PetscReal y, PetscReal
   return -1;
 }
 
+/* Destination distance along the route from arc length s: the set look-ahead, shortened while
+   the route turns by more than turn_max between s and the destination (a manoeuvre aimed
+   across a whole bend cuts its corner by about (D/2) tan(theta/4)), never below Dmin. */
+static PetscReal DestinationDistance(ShipAutopilot ap, StudyData *D, PetscReal s, PetscReal len)
+{
+  const PetscReal L = ap->ship->model.p.L, Dmin = PetscMin(ap->lookahead, PetscMax(2 * L, 200.0));
+  PetscReal       h0, dist = ap->lookahead;
+
+  ShipRoutePoint(ap->route, s, NULL, &h0);
+  for (PetscReal d = 25; d <= ap->lookahead; d += 25) {
+    PetscReal h;
+    if (s + d >= len) break;
+    ShipRoutePoint(ap->route, s + d, NULL, &h);
+    if (PetscAbsReal(ShipWrapAngle(h - h0)) > D->turn_max) {
+      dist = PetscMax(Dmin, d - 25);
+      break;
+    }
+  }
+  return PetscMin(dist, len - s);
+}
+
+/* Solve the program from st towards the stored destination; warm start in g. */
+static PetscErrorCode StudySolve(ShipAutopilot ap, StudyData *D, PetscReal n, const ShipState *st, const PetscReal cp[2], PetscReal g[3],
+                                 PetscReal *dphi, PetscBool *conv, PetscReal *res)
+{
+  Ship      ship = ap->ship;
+  PetscReal dx = D->pdest[0] - st->x, dy = D->pdest[1] - st->y, sp = PetscSinReal(st->psi), cq = PetscCosReal(st->psi);
+  PetscReal dRx = dx * sp + dy * cq, dRy = dx * cq - dy * sp, Uw;
+  PetscInt  its;
+
+  PetscFunctionBegin;
+  Uw    = PetscMax(PetscSqrtReal(PetscSqr(st->u - cp[0] * sp - cp[1] * cq) + PetscSqr(st->v - cp[0] * cq + cp[1] * sp)), 0.5);
+  *dphi = ShipWrapAngle(CrabbedHeading(D->hdest, cp, Uw) - st->psi);
+  PetscCall(ShipRudderProgramSolve(ship, n, st, cp, dRx, dRy, *dphi, g, conv, &its, res));
+  if (its < 0) {
+    ap->stats.newton_damped++;
+    its = -its;
+  }
+  ap->stats.newton_iterations += its;
+  PetscCall(PetscInfo(NULL, "t = %.1f s: program to (%.0f, %.0f) m, %.1f deg: gamma %.1f, %.1f deg, T %.1f s, %s in %d its, residual %.3g\n", (double)st->t, (double)dRx, (double)dRy, (double)(*dphi / DEG), (double)(g[0] / DEG), (double)(g[1] / DEG), (double)g[2], *conv ? "converged" : "FAILED", (int)its, (double)*res));
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode StudyCommand(ShipAutopilot ap, BogazCurrent cur, PetscReal n, const ShipState *st, PetscReal *cmd)
 {
   StudyData      *D    = (StudyData *)ap->data;
   Ship            ship = ap->ship;
-  const PetscReal L = ship->model.p.L, B = ship->model.p.B, rate = ship->model.p.rudder_rate;
-  PetscReal       cp[2], s, e, len, sd, pd[2], hd, shit, dSI, dIP, pi[2], crab, Uw, cperp, herr;
-  PetscBool       trigger = PETSC_FALSE;
+  const PetscReal L = ship->model.p.L, B = ship->model.p.B, ebig = PetscMax(0.5 * B, 10.0);
+  PetscReal       cp[2], s, e, len, dist, sd, pd[2], hd, shit, dSI, dIP = 0, pi[2], Uw, herr, sp = PetscSinReal(st->psi), cq = PetscCosReal(st->psi);
+  PetscBool       trigger = PETSC_FALSE, replan = PETSC_FALSE;
 
   PetscFunctionBegin;
   PetscCall(ShipAutopilotPerceivedCurrent_Private(ap, cur, st, cp));
+  Uw = PetscMax(PetscSqrtReal(PetscSqr(st->u - cp[0] * sp - cp[1] * cq) + PetscSqr(st->v - cp[0] * cq + cp[1] * sp)), 0.5);
   if (D->mode == 1) {
-    if (st->t - D->t0 < D->g[2]) {
-      PetscReal tt = st->t - D->t0;
-      *cmd         = ap->epsilon * (tt < SHIP_PROGRAM_SWITCH * D->g[2] ? D->g[0] : D->g[1]);
+    PetscReal tt = st->t - D->t0;
+    /* re-planning (receding horizon): every replan seconds the pilot runs the decider again from
+       where the ship really is, with the current as perceived now, and solves the program for the
+       destination the look-ahead gives now; the first part of each program is sailed */
+    if (D->replan > 0 && tt < D->g[2] && st->t >= D->t_replan) replan = PETSC_TRUE;
+    else if (tt < D->g[2]) {
+      *cmd = ap->epsilon * (tt < SHIP_PROGRAM_SWITCH * D->g[2] ? D->g[0] : D->g[1]);
       PetscFunctionReturn(0);
-    }
-    D->mode = 0;
+    } else D->mode = 0;
   }
   if (!D->have_hold) {
     D->psi_hold  = st->psi;
@@ -502,73 +582,86 @@ static PetscErrorCode StudyCommand(ShipAutopilot ap, BogazCurrent cur, PetscReal
   }
   if (D->mode == 2) {
     if (st->t < D->t_fallback_end) {
-      PetscCall(LOSRudder(ap, &D->los, st, cmd));
+      PetscCall(LOSRudder(ap, &D->los, st, cp, cmd));
       PetscFunctionReturn(0);
     }
     D->mode     = 0;
     D->psi_hold = st->psi;
   }
-  /* between manoeuvres the helmsman steadies the ship on the heading the last manoeuvre
-     reached (a course-unstable hull would otherwise wander with the rudder amidships) */
-  {
+  if (!replan) {
+    /* between manoeuvres the helmsman steadies the ship on the heading the last manoeuvre
+       reached (a course-unstable hull would otherwise wander with the rudder amidships) */
     PetscReal U = PetscMax(PetscSqrtReal(st->u * st->u + st->v * st->v), 0.5);
     *cmd        = ap->epsilon * D->los.kp * (ShipWrapAngle(D->psi_hold - st->psi) - D->los.td * L / U * st->r);
     *cmd        = PetscMax(-ship->model.p.rudder_max, PetscMin(ship->model.p.rudder_max, *cmd));
+    if (st->t < D->t_next) PetscFunctionReturn(0);
   }
-  if (st->t < D->t_next) PetscFunctionReturn(0);
   D->t_next = st->t + 2.0; /* decision interval, s */
 
   PetscCall(ShipRouteGetLength(ap->route, &len));
   ShipRouteProject(ap->route, st->x, st->y, &ap->seg, &s, &e);
-  sd = PetscMin(len, s + ap->lookahead);
+  dist = DestinationDistance(ap, D, s, len);
+  sd   = s + dist;
   ShipRoutePoint(ap->route, sd, pd, &hd);
-  /* heading the pilot wants at the destination: the route direction plus the crab angle that
-     holds the course over ground along it in the perceived current */
-  Uw    = PetscMax(PetscSqrtReal(PetscSqr(st->u) + PetscSqr(st->v)), 0.5);
-  cperp = cp[0] * PetscCosReal(hd) - cp[1] * PetscSinReal(hd); /* starboard component of the current */
-  crab  = -PetscAsinReal(PetscMax(-0.5, PetscMin(0.5, cperp / Uw)));
-  herr  = ShipWrapAngle(hd + crab - st->psi);
-  /* isosceles-triangle test: a circular arc tangent to the heading line at the ship and to the
-     route at the destination exists when |SI| = |IP|; the manoeuvre starts once |SI| <= |IP| */
-  dSI = HeadingLineHit(ap->route, st->x, st->y, st->psi, s, sd, &shit);
-  if (dSI > 0) {
-    ShipRoutePoint(ap->route, shit, pi, NULL);
-    dIP = PetscSqrtReal(PetscSqr(pd[0] - pi[0]) + PetscSqr(pd[1] - pi[1]));
-    if (dSI <= dIP && PetscAbsReal(herr) > 2 * DEG) trigger = PETSC_TRUE;
-  }
-  /* corrections on straight legs: off the mid-line or off the wanted heading */
-  if (PetscAbsReal(e) > PetscMax(0.5 * B, 10.0) || PetscAbsReal(herr) > 4 * DEG) trigger = PETSC_TRUE;
-  if (sd - s < 0.5 * ap->lookahead) trigger = PETSC_FALSE; /* end of the route: hold course */
-  if (!trigger) PetscFunctionReturn(0);
-  {
-    PetscReal dx = pd[0] - st->x, dy = pd[1] - st->y, sp = PetscSinReal(st->psi), cq = PetscCosReal(st->psi);
-    PetscReal dRx = dx * sp + dy * cq, dRy = dx * cq - dy * sp, g[3] = {0, 0, 0}, res;
-    PetscBool conv;
-    PetscInt  its;
-    PetscCall(ShipRudderProgramSolve(ship, n, st, cp, dRx, dRy, herr, g, &conv, &its, &res));
-    ap->stats.manoeuvres++;
-    if (its < 0) {
-      ap->stats.newton_damped++;
-      its = -its;
+  herr = ShipWrapAngle(CrabbedHeading(hd, cp, Uw) - st->psi);
+  if (replan) {
+    /* the manoeuvre is over once the ship is on the mid-line and on the wanted heading */
+    if (PetscAbsReal(e) <= 0.5 * ebig && PetscAbsReal(herr) <= 2 * DEG) {
+      D->mode     = 0;
+      D->psi_hold = st->psi + herr;
+      *cmd        = 0;
+      PetscFunctionReturn(0);
     }
-    ap->stats.newton_iterations += its;
+    trigger = PETSC_TRUE;
+  } else {
+    /* isosceles-triangle test: a circular arc tangent to the heading line at the ship and to the
+       route at the destination exists when |SI| = |IP|; the manoeuvre starts once |SI| <= |IP| */
+    dSI = HeadingLineHit(ap->route, st->x, st->y, st->psi, s, sd, &shit);
+    if (dSI > 0) {
+      ShipRoutePoint(ap->route, shit, pi, NULL);
+      dIP = PetscSqrtReal(PetscSqr(pd[0] - pi[0]) + PetscSqr(pd[1] - pi[1]));
+      if (dSI <= dIP && PetscAbsReal(herr) > 2 * DEG) trigger = PETSC_TRUE;
+    }
+    /* corrections on straight legs: off the mid-line or off the wanted heading */
+    if (PetscAbsReal(e) > ebig || PetscAbsReal(herr) > 4 * DEG) trigger = PETSC_TRUE;
+  }
+  if (len - s < 0.5 * PetscMin(ap->lookahead, PetscMax(2 * L, 200.0))) {
+    /* end of the route: finish the program under way, then hold course */
+    D->t_replan = PETSC_MAX_REAL;
+    trigger     = PETSC_FALSE;
+  }
+  if (!trigger) {
+    if (replan) *cmd = ap->epsilon * (st->t - D->t0 < SHIP_PROGRAM_SWITCH * D->g[2] ? D->g[0] : D->g[1]);
+    PetscFunctionReturn(0);
+  }
+  {
+    PetscReal g[3] = {0, 0, 0}, res, dphi;
+    PetscBool conv;
+    D->pdest[0] = pd[0];
+    D->pdest[1] = pd[1];
+    D->hdest    = hd;
+    if (replan) PetscCall(PetscArraycpy(g, D->g, 3)); /* warm start: the program under way */
+    PetscCall(StudySolve(ap, D, n, st, cp, g, &dphi, &conv, &res));
+    if (replan) ap->stats.replans++;
+    else ap->stats.manoeuvres++;
     if (conv) {
       D->mode     = 1;
       D->t0       = st->t;
-      D->psi_hold = st->psi + herr;
+      D->t_replan = st->t + D->replan;
+      D->psi_hold = st->psi + dphi;
       PetscCall(PetscArraycpy(D->g, g, 3));
       ap->stats.max_residual = PetscMax(ap->stats.max_residual, res);
       *cmd                   = ap->epsilon * g[0];
     } else {
-      /* fallback: the conventional controller for one look-ahead interval */
+      /* fallback: the conventional controller for half a look-ahead (a program that no longer
+         reaches its destination is not sailed on) */
       ap->stats.fallbacks++;
       D->mode           = 2;
-      D->t_fallback_end = st->t + PetscMax(30.0, 0.5 * ap->lookahead / Uw);
+      D->t_fallback_end = st->t + PetscMax(30.0, 0.5 * dist / Uw);
       PetscCall(PetscInfo(NULL, "t = %g s: rudder program did not converge (residual %g), conventional controller\n", (double)st->t, (double)res));
-      PetscCall(LOSRudder(ap, &D->los, st, cmd));
+      PetscCall(LOSRudder(ap, &D->los, st, cp, cmd));
     }
   }
-  (void)rate;
   PetscFunctionReturn(0);
 }
 
@@ -586,6 +679,13 @@ PetscErrorCode ShipAutopilotCreate_Study(ShipAutopilot ap)
   PetscFunctionBegin;
   PetscCall(PetscNew(&D));
   PetscCall(LOSDataInit(ap, &D->los));
+  D->replan   = 10;
+  D->turn_max = 30;
+  PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "The study's manoeuvre decider", "ShipAutopilot");
+  PetscCall(PetscOptionsReal("-ap_replan", "Re-planning interval of a manoeuvre under way (s; 0: never)", "ShipAutopilot", D->replan, &D->replan, NULL));
+  PetscCall(PetscOptionsReal("-ap_turn_max", "Largest route heading change between ship and destination (deg)", "ShipAutopilot", D->turn_max, &D->turn_max, NULL));
+  PetscOptionsEnd();
+  D->turn_max *= DEG;
   ap->data         = D;
   ap->ops.command  = StudyCommand;
   ap->ops.destroy  = StudyDestroy;

@@ -245,7 +245,7 @@ PetscErrorCode ShipAutopilotSetType(ShipAutopilot ap, const char name[]);
    the current is perceived as it was tau seconds ago. */
 PetscErrorCode ShipAutopilotSetPilotErrors(ShipAutopilot ap, PetscReal epsilon, PetscReal tau);
 PetscErrorCode ShipAutopilotSetRoute(ShipAutopilot ap, ShipRoute route);
-/* Look-ahead distance of the destination point, m (default max(6 L, 800 m)). */
+/* Look-ahead distance of the destination point, m (default 6 L within [300 m, 800 m]). */
 PetscErrorCode ShipAutopilotSetLookAhead(ShipAutopilot ap, PetscReal dist);
 /* Options (prefix -ap_): -ap_type, -ap_epsilon, -ap_tau, -ap_lookahead, -ap_newton_max_it. */
 PetscErrorCode ShipAutopilotSetFromOptions(ShipAutopilot ap);
@@ -260,6 +260,7 @@ typedef struct {
   PetscInt newton_iterations; /* total */
   PetscInt newton_damped;     /* solves that needed step damping */
   PetscInt fallbacks;         /* Newton failures handed to the conventional controller */
+  PetscInt replans;           /* programs solved again during a manoeuvre under way */
   PetscReal max_residual;     /* largest final residual of a converged solve (non-dimensional) */
 } ShipAutopilotStats;
 PetscErrorCode ShipAutopilotGetStats(ShipAutopilot ap, ShipAutopilotStats *stats);

@@ -92,8 +92,10 @@ PetscErrorCode ShipTransitRun(Ship ship, ShipAutopilot ap, BogazCurrent cur, Shi
       }
     }
     PetscCheck(sw0 >= 0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "the route lies entirely outside the water of the current field");
-    s0 = PetscMax(s0, sw0 + 100);
-    s1 = PetscMin(s1, sw1 - 100);
+    /* the hull, not only midship, must stay inside: the bow of a long ship reaching the open
+       boundary of the field is not a ramming */
+    s0 = PetscMax(s0, sw0 + 100 + 0.5 * ship->model.p.L);
+    s1 = PetscMin(s1, sw1 - 100 - 0.5 * ship->model.p.L);
     PetscCheck(s1 > s0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "transit range along the route is empty in the water");
   }
   ShipRoutePoint(route, s0, p, &h);

@@ -1,10 +1,15 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Tests of the vessel module: `meson test --suite vessel`.
 test_inc = include_directories('..')
-foreach t : ['test_model', 'test_scenario', 'test_autopilot', 'test_transit']
+foreach t : ['test_model', 'test_scenario', 'test_autopilot']
   exe = executable(t, t + '.c', 'scenario_analytic.c', dependencies : bogaz_vessel_dep, include_directories : test_inc)
   test(t, exe, suite : ['vessel', 'unit'], workdir : meson.current_build_dir(), timeout : 120)
 endforeach
+# lane keeping through the whole strait, in the analytic field and in a swe-solve scenario it makes
+test_transit = executable('test_transit', 'test_transit.c', 'scenario_analytic.c', dependencies : bogaz_vessel_dep,
+  include_directories : test_inc)
+test('test_transit', test_transit, args : [swe_solve], suite : ['vessel', 'unit'], workdir : meson.current_build_dir(),
+  timeout : 300)
 
 write_scenario = executable('write_scenario', 'write_scenario.c', 'scenario_analytic.c', dependencies : bogaz_vessel_dep,
   include_directories : test_inc)

@@ -1,15 +1,18 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Whole-Bosphorus transits with a perfect pilot in the delta_eta = 0.35 m analytic scenario: every ship stays in its lane. */
+/* Whole-Bosphorus transits with a perfect pilot at delta_eta = 0.35 m, in the analytic field and in a swe-solve scenario: the ships stay in their lanes. */
 #include "bogaz_test.h"
 #include "scenario_analytic.h"
 
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
 
 #define DEG (PETSC_PI / 180)
 
-static PetscErrorCode Transit(BogazGeometry geom, BogazCurrent cur, const char *ap_type, PetscReal loa, PetscBool north, PetscReal eps, PetscReal tau,
-                              PetscBool expect_lane, ShipTransitResult *res)
+static PetscErrorCode Transit(const char *field, BogazGeometry geom, BogazCurrent cur, const char *ap_type, PetscReal loa, PetscBool north, PetscReal eps,
+                              PetscReal tau, PetscBool expect_lane, ShipTransitResult *res)
 {
   Ship             ship;
   ShipAutopilot    ap;
@@ -34,29 +37,55 @@ static PetscErrorCode Transit(BogazGeometry geom, BogazCurrent cur, const char *
   PetscCall(ShipTransitRun(ship, ap, cur, route, geom, &spec, res));
   for (PetscInt i = 0; i < res->nstation; i++) ncrossed += res->station[i].crossed;
   nst = res->nstation;
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%-7s %s LOA %3.0f m eps %.2f tau %2.0f s: %s in %6.0f s, max offset %5.1f m, lane margin %6.1f m (at s = %5.0f m), shore clearance %6.1f m, stations %" PetscInt_FMT "/%" PetscInt_FMT ", manoeuvres %" PetscInt_FMT ", Newton its %" PetscInt_FMT ", damped %" PetscInt_FMT ", fallbacks %" PetscInt_FMT "%s%s\n",
-                        ap_type, north ? "north" : "south", (double)loa, (double)eps, (double)tau, res->completed ? "completed" : "stopped", (double)res->duration, (double)res->max_offset, (double)(-res->lane_excess), (double)res->lane_excess_s, (double)res->min_clearance, ncrossed, nst, res->stats.manoeuvres, res->stats.newton_iterations, res->stats.newton_damped, res->stats.fallbacks,
-                        res->event.type ? ", event: " : "", res->event.type ? ShipEventTypes[res->event.type] : ""));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%-8s %-7s %s LOA %3.0f m eps %.2f tau %2.0f s: %s in %6.0f s, max offset %5.1f m, lane margin %6.1f m (at s = %5.0f m), shore clearance %6.1f m, stations %" PetscInt_FMT "/%" PetscInt_FMT ", manoeuvres %" PetscInt_FMT ", re-plans %" PetscInt_FMT ", Newton its %" PetscInt_FMT ", damped %" PetscInt_FMT ", fallbacks %" PetscInt_FMT "%s%s%s\n",
+                        field, ap_type, north ? "north" : "south", (double)loa, (double)eps, (double)tau, res->completed ? "completed" : "stopped", (double)res->duration, (double)res->max_offset, (double)(-res->lane_excess), (double)res->lane_excess_s, (double)res->min_clearance, ncrossed, nst, res->stats.manoeuvres, res->stats.replans, res->stats.newton_iterations, res->stats.newton_damped, res->stats.fallbacks,
+                        res->event.type ? ", event: " : "", res->event.type ? ShipEventTypes[res->event.type] : "", expect_lane ? "" : " (not asserted)"));
   if (expect_lane) {
-    EXPECT(res->completed && res->event.type == SHIP_EVENT_NONE, "%s transit of a %g m ship did not complete without contact (event %s at t = %g s)", north ? "northbound" : "southbound", (double)loa, ShipEventTypes[res->event.type], (double)res->event.t);
-    EXPECT(res->lane_excess <= 0, "%s %g m ship left its lane by %.1f m at route arc length %.0f m", north ? "northbound" : "southbound", (double)loa, (double)res->lane_excess, (double)res->lane_excess_s);
-    EXPECT(ncrossed == nst, "crossed %" PetscInt_FMT " of %" PetscInt_FMT " stations", ncrossed, nst);
+    EXPECT(res->completed && res->event.type == SHIP_EVENT_NONE, "%s field, %s: %s transit of a %g m ship did not complete without contact (event %s at t = %g s)", field, ap_type, north ? "northbound" : "southbound", (double)loa, ShipEventTypes[res->event.type], (double)res->event.t);
+    EXPECT(res->lane_excess <= 0, "%s field, %s: %s %g m ship left its lane by %.1f m at route arc length %.0f m", field, ap_type, north ? "northbound" : "southbound", (double)loa, (double)res->lane_excess, (double)res->lane_excess_s);
+    EXPECT(ncrossed == nst, "%s field, %s: crossed %" PetscInt_FMT " of %" PetscInt_FMT " stations", field, ap_type, ncrossed, nst);
   }
+  if (!strcmp(ap_type, "study")) {
+    /* the decider ran, counted its Newton solves and fallbacks */
+    EXPECT(res->stats.manoeuvres > 0 && res->stats.newton_iterations >= res->stats.manoeuvres && res->stats.fallbacks <= res->stats.manoeuvres, "study autopilot statistics inconsistent: %" PetscInt_FMT " manoeuvres, %" PetscInt_FMT " iterations, %" PetscInt_FMT " fallbacks", res->stats.manoeuvres, res->stats.newton_iterations, res->stats.fallbacks);
+    /* the study's method steers: most manoeuvres are sailed on a converged rudder program, not
+       handed to the conventional controller */
+    if (expect_lane) EXPECT(2 * res->stats.fallbacks <= res->stats.manoeuvres, "%s field: %" PetscInt_FMT " of %" PetscInt_FMT " manoeuvres fell back to the conventional controller", field, res->stats.fallbacks, res->stats.manoeuvres);
+  }
+  EXPECT(res->completed || res->event.type != SHIP_EVENT_NONE || res->duration >= 3 * 3600 - 1, "a transit must end at the route end, at an event or at the time limit");
   PetscCall(ShipAutopilotDestroy(&ap));
   PetscCall(ShipDestroy(&ship));
   PetscCall(ShipRouteDestroy(&route));
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode Run(void)
+/* The four perfect-pilot transits (50 and 200 m, both ways) with both autopilots. Asserted:
+   LOS-PID in all four; the study's decider for the 50 m ships. The study's decider with the
+   200 m ship does not yet keep its lane everywhere (vessel/README.md): printed, not asserted. */
+static PetscErrorCode LaneKeeping(const char *field, BogazGeometry geom, BogazCurrent cur)
+{
+  ShipTransitResult r;
+  const PetscReal   loas[2] = {50, 200};
+
+  PetscFunctionBegin;
+  for (int l = 0; l < 2; l++)
+    for (int d = 0; d < 2; d++) {
+      PetscCall(Transit(field, geom, cur, "los-pid", loas[l], d == 0, 1.0, 0, PETSC_TRUE, &r));
+      PetscCall(ShipTransitResultReset(&r));
+      PetscCall(Transit(field, geom, cur, "study", loas[l], d == 0, 1.0, 0, l == 0 ? PETSC_TRUE : PETSC_FALSE, &r));
+      PetscCall(ShipTransitResultReset(&r));
+    }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Run(const char *swe_solve)
 {
   BogazGeometry     geom;
   BogazMesh         mesh;
   BogazCurrent      cur;
   ScenarioSpec      s;
   ShipTransitResult r;
-  const char       *file = "vessel-test-transit.h5";
-  const PetscReal   loas[2] = {50, 200};
+  const char       *file = "vessel-test-transit.h5", *sfile = "vessel-test-transit-swe.h5";
   PetscReal        *u, *v, *ue, *ve;
 
   PetscFunctionBegin;
@@ -69,28 +98,35 @@ static PetscErrorCode Run(void)
   PetscCall(ScenarioFileWrite(mesh, file, 1, &s));
   PetscCall(PetscFree4(u, v, ue, ve));
   PetscCall(BogazCurrentCreateFromScenario(PETSC_COMM_WORLD, file, 0.35, &cur));
-  /* A perfect pilot (epsilon 100 %, tau 0) must stay in the lane (a quarter of the local width
-     centred on the lane mid-line) through the whole strait. Asserted where it holds today: the
-     LOS-PID autopilot for 50 m ships both ways and 200 m southbound. The study autopilot and the
-     200 m northbound transit do not meet it yet: their figures are printed, not asserted. */
-  for (int l = 0; l < 2; l++)
-    for (int d = 0; d < 2; d++) {
-      PetscBool holds = (l == 0 || d == 1) ? PETSC_TRUE : PETSC_FALSE;
-      PetscCall(Transit(geom, cur, "los-pid", loas[l], d == 0, 1.0, 0, holds, &r));
-      PetscCall(ShipTransitResultReset(&r));
-      PetscCall(Transit(geom, cur, "study", loas[l], d == 0, 1.0, 0, PETSC_FALSE, &r));
-      /* the decider ran, counted its Newton solves and fallbacks, and recorded crossings */
-      EXPECT(r.stats.manoeuvres > 0 && r.stats.newton_iterations >= r.stats.manoeuvres && r.stats.fallbacks <= r.stats.manoeuvres, "study autopilot statistics inconsistent: %" PetscInt_FMT " manoeuvres, %" PetscInt_FMT " iterations, %" PetscInt_FMT " fallbacks", r.stats.manoeuvres, r.stats.newton_iterations, r.stats.fallbacks);
-      EXPECT(r.completed || r.event.type != SHIP_EVENT_NONE || r.duration >= 3 * 3600 - 1, "a transit must end at the route end, at an event or at the time limit");
-      PetscCall(ShipTransitResultReset(&r));
-    }
+  PetscCall(LaneKeeping("analytic", geom, cur));
   /* pilot errors (reported) */
-  PetscCall(Transit(geom, cur, "los-pid", 200, PETSC_FALSE, 0.8, 60, PETSC_FALSE, &r));
+  PetscCall(Transit("analytic", geom, cur, "los-pid", 200, PETSC_FALSE, 0.8, 60, PETSC_FALSE, &r));
   PetscCall(ShipTransitResultReset(&r));
+  PetscCall(BogazCurrentDestroy(&cur));
+
+  /* the solver's current at 0.35 m on an 80 m mesh (eddies, shore shear and the real Kandilli
+     and Akintiburnu jets instead of the analytic along-channel profile) */
+  {
+    char cmd[4096];
+    int  st;
+    snprintf(cmd, sizeof(cmd), "%s --resolution 80 --delta-eta 0.35 --out %s > vessel-test-transit-swe.log 2>&1", swe_solve, sfile);
+    st = system(cmd);
+    PetscCheck(st != -1 && WIFEXITED(st) && WEXITSTATUS(st) == 0, PETSC_COMM_SELF, PETSC_ERR_LIB, "%s failed (see vessel-test-transit-swe.log)", cmd);
+  }
+  PetscCall(BogazCurrentCreateFromScenario(PETSC_COMM_WORLD, sfile, 0.35, &cur));
+  PetscCall(LaneKeeping("swe-solve", geom, cur));
   PetscCall(BogazCurrentDestroy(&cur));
   PetscCall(BogazMeshDestroy(&mesh));
   PetscCall(BogazGeometryDestroy(&geom));
   PetscFunctionReturn(0);
 }
 
-BOGAZ_TEST_MAIN(Run)
+int main(int argc, char **argv)
+{
+  PetscCall(PetscInitialize(&argc, &argv, NULL, "test_transit SWE_SOLVE: lane keeping through the Bosphorus\n"));
+  PetscCheck(argc > 1, PETSC_COMM_WORLD, PETSC_ERR_ARG_WRONG, "usage: test_transit PATH/TO/swe-solve");
+  PetscCall(Run(argv[1]));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s: %d failure(s)\n", argv[0], bogaz_test_failures));
+  PetscCall(PetscFinalize());
+  return bogaz_test_failures ? 1 : 0;
+}
