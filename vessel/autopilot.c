@@ -248,17 +248,17 @@ PetscReal ShipRudderProgram(const PetscReal g[3], PetscReal rate, PetscReal t)
   return d;
 }
 
-/* Simulate the program g from st in a uniform current; final position in the initial-heading
-   frame and heading change. */
-static PetscErrorCode ProgramEndpoint(Ship ship, BogazCurrent cur, PetscReal n, const ShipState *st0, const PetscReal g[3], PetscReal out[3])
+/* Simulate the program g from st in a uniform current with RK4 at the step dt; final position
+   in the initial-heading frame and heading change. */
+static PetscErrorCode ProgramEndpoint(Ship ship, BogazCurrent cur, PetscReal n, const ShipState *st0, const PetscReal g[3], PetscReal dt, PetscReal out[3])
 {
   ShipState st = *st0;
   PetscReal dx, dy, sp = PetscSinReal(st0->psi), cp = PetscCosReal(st0->psi);
   PetscBool outside;
 
   PetscFunctionBegin;
-  PetscCall(ShipAdvance(ship, cur, n, g[0], st0->t + SHIP_PROGRAM_SWITCH * g[2], &st, &outside));
-  PetscCall(ShipAdvance(ship, cur, n, g[1], st0->t + g[2], &st, &outside));
+  PetscCall(ShipAdvanceFixed_Private(ship, cur, n, g[0], st0->t + SHIP_PROGRAM_SWITCH * g[2], dt, &st, &outside));
+  PetscCall(ShipAdvanceFixed_Private(ship, cur, n, g[1], st0->t + g[2], dt, &st, &outside));
   dx     = st.x - st0->x;
   dy     = st.y - st0->y;
   out[0] = dx * sp + dy * cp;
@@ -285,19 +285,29 @@ static PetscErrorCode TurningGain(Ship ship, PetscReal *Kp)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ShipRudderProgramSolve(Ship ship, PetscReal n, const ShipState *st, const PetscReal current[2], PetscReal dRx, PetscReal dRy,
-                                      PetscReal dphi, PetscReal g[3], PetscBool *converged, PetscInt *its, PetscReal *residual)
+/* Newton-Raphson on the three constraints. J (row-major 3x3, may be NULL) carries the
+   Jacobian between solves: when *jvalid it is used first and updated by Broyden's rule after
+   each step, and replaced by finite differences (3 simulations) as soon as a step does not
+   reduce the residual by half; a re-plan from a warm start then costs 2 simulations instead
+   of 5 or more. */
+static PetscErrorCode ProgramSolve(Ship ship, PetscReal n, const ShipState *st, const PetscReal current[2], PetscReal dRx, PetscReal dRy, PetscReal dphi,
+                                   PetscReal g[3], PetscReal Jio[9], PetscBool *jvalid, PetscBool *converged, PetscInt *its, PetscReal *residual)
 {
   BogazCurrent    cur;
   const PetscReal L = ship->model.p.L, gmax = ship->model.p.rudder_max, tol = 1e-2;
-  PetscReal       F[3], Fn, U, Tmin, Tmax, Kp;
+  PetscReal       F[3], Fn, U, Tmin, Tmax, Kp, J[3][3], dt;
   PetscInt        it = 0, maxit = 20;
-  PetscBool       damped = PETSC_FALSE;
+  PetscBool       damped = PETSC_FALSE, have = (Jio && jvalid && *jvalid) ? PETSC_TRUE : PETSC_FALSE, fresh = PETSC_FALSE;
 
   PetscFunctionBegin;
   PetscCheck(ship->setup, ship->comm, PETSC_ERR_ORDER, "call ShipSetUp() first");
   PetscCall(BogazCurrentCreateUniform(PETSC_COMM_SELF, current[0], current[1], &cur));
-  U    = PetscMax(PetscSqrtReal(st->u * st->u + st->v * st->v), 0.5); /* speed over ground */
+  U = PetscMax(PetscSqrtReal(st->u * st->u + st->v * st->v), 0.5); /* speed over ground */
+  /* the look-ahead simulations run RK4 at the ship's own step, also with the adaptive
+     integrator, so that sailing the program reproduces what Newton solved for */
+  dt = ship->dt_used;
+  if (have)
+    for (int i = 0; i < 9; i++) J[i / 3][i % 3] = Jio[i];
   /* the program must reach the destination about as fast as the ship sails: no loops */
   Tmin = PetscMax(10.0, 0.6 * PetscSqrtReal(dRx * dRx + dRy * dRy) / U);
   Tmax = 2.0 * PetscMax(PetscSqrtReal(dRx * dRx + dRy * dRy), L) / U;
@@ -314,41 +324,51 @@ PetscErrorCode ShipRudderProgramSolve(Ship ship, PetscReal n, const ShipState *s
     g[1] = PetscMax(-0.9 * gmax, PetscMin(0.9 * gmax, 1.5 * a - b));
     g[2] = T;
   }
+  g[2] = PetscMax(Tmin, PetscMin(Tmax, g[2]));
   {
     PetscReal e[3];
-    PetscCall(ProgramEndpoint(ship, cur, n, st, g, e));
+    PetscCall(ProgramEndpoint(ship, cur, n, st, g, dt, e));
     F[0] = (e[0] - dRx) / L, F[1] = (e[1] - dRy) / L, F[2] = e[2] - dphi;
     Fn   = PetscSqrtReal(F[0] * F[0] + F[1] * F[1] + F[2] * F[2]);
   }
   while (Fn > tol && it < maxit) {
-    PetscReal J[3][3], h[3] = {0.5 * DEG, 0.5 * DEG, 1.0}, dg[3], det, lam = 1;
+    PetscReal h[3] = {0.5 * DEG, 0.5 * DEG, 1.0}, dg[3], det, lam = 1, Fold = Fn, Fprev[3] = {F[0], F[1], F[2]}, gprev[3] = {g[0], g[1], g[2]};
     PetscBool ok = PETSC_FALSE;
     it++;
-    for (int j = 0; j < 3; j++) {
-      PetscReal gp[3] = {g[0], g[1], g[2]}, e[3];
-      gp[j] += (j < 2 && gp[j] + h[j] > gmax) ? -h[j] : h[j];
-      PetscCall(ProgramEndpoint(ship, cur, n, st, gp, e));
-      {
-        PetscReal Fp[3] = {(e[0] - dRx) / L, (e[1] - dRy) / L, e[2] - dphi}, hh = gp[j] - g[j];
-        for (int i = 0; i < 3; i++) J[i][j] = (Fp[i] - F[i]) / hh;
+    if (!have) {
+      for (int j = 0; j < 3; j++) {
+        PetscReal gp[3] = {g[0], g[1], g[2]}, e[3];
+        gp[j] += (j < 2 && gp[j] + h[j] > gmax) ? -h[j] : h[j];
+        PetscCall(ProgramEndpoint(ship, cur, n, st, gp, dt, e));
+        {
+          PetscReal Fp[3] = {(e[0] - dRx) / L, (e[1] - dRy) / L, e[2] - dphi}, hh = gp[j] - g[j];
+          for (int i = 0; i < 3; i++) J[i][j] = (Fp[i] - F[i]) / hh;
+        }
       }
+      have  = PETSC_TRUE;
+      fresh = PETSC_TRUE;
     }
     /* Cramer's rule for the 3x3 Newton step */
     det = J[0][0] * (J[1][1] * J[2][2] - J[1][2] * J[2][1]) - J[0][1] * (J[1][0] * J[2][2] - J[1][2] * J[2][0]) + J[0][2] * (J[1][0] * J[2][1] - J[1][1] * J[2][0]);
-    if (!(PetscAbsReal(det) > 1e-14)) break;
+    if (!(PetscAbsReal(det) > 1e-14)) {
+      if (fresh) break;
+      have = PETSC_FALSE;
+      continue;
+    }
     for (int j = 0; j < 3; j++) {
       PetscReal M[3][3];
       for (int r = 0; r < 3; r++)
         for (int c = 0; c < 3; c++) M[r][c] = c == j ? -F[r] : J[r][c];
       dg[j] = (M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) + M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0])) / det;
     }
-    /* damped step: halve until the residual norm decreases (at most 9 times), within the bounds */
-    for (int k = 0; k < 10; k++, lam *= 0.5) {
+    /* damped step: halve until the residual norm decreases (at most 9 times; twice with a
+       Jacobian carried over, which is refreshed instead), within the bounds */
+    for (int k = 0; k < (fresh ? 10 : 2); k++, lam *= 0.5) {
       PetscReal gt[3], e[3], Ft[3], Ftn;
       gt[0] = PetscMax(-gmax, PetscMin(gmax, g[0] + lam * dg[0]));
       gt[1] = PetscMax(-gmax, PetscMin(gmax, g[1] + lam * dg[1]));
       gt[2] = PetscMax(Tmin, PetscMin(Tmax, g[2] + lam * dg[2]));
-      PetscCall(ProgramEndpoint(ship, cur, n, st, gt, e));
+      PetscCall(ProgramEndpoint(ship, cur, n, st, gt, dt, e));
       Ft[0] = (e[0] - dRx) / L, Ft[1] = (e[1] - dRy) / L, Ft[2] = e[2] - dphi;
       Ftn   = PetscSqrtReal(Ft[0] * Ft[0] + Ft[1] * Ft[1] + Ft[2] * Ft[2]);
       if (Ftn < Fn) {
@@ -360,13 +380,43 @@ PetscErrorCode ShipRudderProgramSolve(Ship ship, PetscReal n, const ShipState *s
         break;
       }
     }
-    if (!ok) break;
+    if (!ok) {
+      if (fresh) break;
+      have = PETSC_FALSE; /* a stale Jacobian: refresh it and try again */
+      continue;
+    }
+    {
+      /* Broyden's update J += (dF - J s) s^T / (s^T s) with the step s actually taken */
+      PetscReal sv[3] = {g[0] - gprev[0], g[1] - gprev[1], g[2] - gprev[2]}, w[3] = {1 / DEG, 1 / DEG, 1 / L}, ss = 0;
+      for (int j = 0; j < 3; j++) ss += PetscSqr(sv[j] * w[j]);
+      if (ss > 0)
+        for (int i = 0; i < 3; i++) {
+          PetscReal r = F[i] - Fprev[i];
+          for (int j = 0; j < 3; j++) r -= J[i][j] * sv[j];
+          for (int j = 0; j < 3; j++) J[i][j] += r * sv[j] * w[j] * w[j] / ss;
+        }
+    }
+    if (Fn > 0.5 * Fold) have = PETSC_FALSE; /* slow progress: fresh differences next time */
+    fresh = PETSC_FALSE;
   }
   PetscCall(BogazCurrentDestroy(&cur));
+  if (Jio && jvalid) {
+    *jvalid = have;
+    if (have)
+      for (int i = 0; i < 9; i++) Jio[i] = J[i / 3][i % 3];
+  }
   *converged = Fn <= tol ? PETSC_TRUE : PETSC_FALSE;
   if (its) *its = it;
   if (residual) *residual = Fn;
   if (damped && its) *its = -it; /* a negative count tells the caller that steps were damped */
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ShipRudderProgramSolve(Ship ship, PetscReal n, const ShipState *st, const PetscReal current[2], PetscReal dRx, PetscReal dRy,
+                                      PetscReal dphi, PetscReal g[3], PetscBool *converged, PetscInt *its, PetscReal *residual)
+{
+  PetscFunctionBegin;
+  PetscCall(ProgramSolve(ship, n, st, current, dRx, dRy, dphi, g, NULL, NULL, converged, its, residual));
   PetscFunctionReturn(0);
 }
 
@@ -482,6 +532,8 @@ typedef struct {
   PetscBool have_hold;
   PetscReal pdest[2], hdest; /* destination point of the manoeuvre under way and the route heading there */
   PetscReal replan;          /* re-planning interval during a manoeuvre, s (0: never) */
+  PetscReal J[9];            /* Jacobian of the last solve, carried to the next (Broyden) */
+  PetscBool jvalid;
   PetscReal turn_max;        /* largest route heading change between the ship and its destination, rad */
   LOSData   los;
 } StudyData;
@@ -544,7 +596,7 @@ static PetscErrorCode StudySolve(ShipAutopilot ap, StudyData *D, PetscReal n, co
   PetscFunctionBegin;
   Uw    = PetscMax(PetscSqrtReal(PetscSqr(st->u - cp[0] * sp - cp[1] * cq) + PetscSqr(st->v - cp[0] * cq + cp[1] * sp)), 0.5);
   *dphi = ShipWrapAngle(CrabbedHeading(D->hdest, cp, Uw) - st->psi);
-  PetscCall(ShipRudderProgramSolve(ship, n, st, cp, dRx, dRy, *dphi, g, conv, &its, res));
+  PetscCall(ProgramSolve(ship, n, st, cp, dRx, dRy, *dphi, g, D->J, &D->jvalid, conv, &its, res));
   if (its < 0) {
     ap->stats.newton_damped++;
     its = -its;
@@ -571,10 +623,13 @@ static PetscErrorCode StudyCommand(ShipAutopilot ap, BogazCurrent cur, PetscReal
        where the ship really is, with the current as perceived now, and solves the program for the
        destination the look-ahead gives now; the first part of each program is sailed */
     if (D->replan > 0 && tt < D->g[2] && st->t >= D->t_replan) replan = PETSC_TRUE;
-    else if (tt < D->g[2]) {
-      *cmd = ap->epsilon * (tt < SHIP_PROGRAM_SWITCH * D->g[2] ? D->g[0] : D->g[1]);
-      PetscFunctionReturn(0);
-    } else D->mode = 0;
+    if (!replan) {
+      if (tt < D->g[2]) {
+        *cmd = ap->epsilon * (tt < SHIP_PROGRAM_SWITCH * D->g[2] ? D->g[0] : D->g[1]);
+        PetscFunctionReturn(0);
+      }
+      D->mode = 0;
+    }
   }
   if (!D->have_hold) {
     D->psi_hold  = st->psi;

@@ -20,27 +20,38 @@ PetscReal ShipGammaR_Kernel(const ShipCoefficients *c, PetscReal betaR)
 
 /* Normal-force coefficient of the rudder: f_alpha sin(alpha) up to the stall angle; beyond it the
    lift breaks down, modelled as a linear fall to half the stall value at 90 deg. */
-static inline PetscReal RudderLift(PetscReal alpha, PetscReal stall)
+static inline PetscReal RudderLift(PetscReal alpha, PetscReal stall, PetscReal sin_stall)
 {
   PetscReal a = PetscAbsReal(alpha), s;
   if (a <= stall) return PetscSinReal(alpha);
-  s = PetscSinReal(stall) * (1 - 0.5 * PetscMin(1.0, (a - stall) / (0.5 * PETSC_PI - stall)));
+  s = sin_stall * (1 - 0.5 * PetscMin(1.0, (a - stall) / (0.5 * PETSC_PI - stall)));
   return alpha > 0 ? s : -s;
+}
+
+void ShipModelSetUpConstants_Private(ShipModel *M)
+{
+  const PetscReal DP = M->p.DP;
+  M->kH        = 0.5 * M->rho * M->p.L * M->p.d;
+  M->kP        = (1 - M->c.tP) * M->rho * DP * DP * DP * DP;
+  M->kS        = 8 * DP * DP / PETSC_PI;
+  M->kR        = 0.5 * M->rho * M->p.AR * M->c.falpha;
+  M->kN        = (M->c.xR + M->c.aH * M->c.xH) * M->p.L;
+  M->sin_stall = PetscSinReal(M->p.rudder_stall);
 }
 
 void ShipForces_Kernel(const ShipModel *M, PetscReal ur, PetscReal vr, PetscReal rr, PetscReal delta, PetscReal n,
                        PetscReal F[3], ShipForceDetail *det)
 {
   const ShipCoefficients *c = &M->c;
-  const PetscReal         L = M->p.L, d = M->p.d, DP = M->p.DP, rho = M->rho;
-  PetscReal               U2 = ur * ur + vr * vr, U = PetscSqrtReal(U2), Un, vp, rp, q, XH, YH, NH;
+  const PetscReal         L = M->p.L, DP = M->p.DP;
+  PetscReal               U2 = ur * ur + vr * vr, U = PetscSqrtReal(U2), Un, vp, rp, q, XH, YH, NH, sd, cd;
   PetscReal               beta, betaP, wf, uP, JP, KT, XP, betaR, gR, vR, s, uR, alphaR, FN, XR, YR, NR;
 
   /* non-dimensionalisation speed, floored at 0.1 m/s so that a ship at rest stays regular */
   Un   = PetscMax(U, 0.1);
   vp   = vr / Un;
   rp   = rr * L / Un;
-  q    = 0.5 * rho * L * d * Un * Un;
+  q    = M->kH * Un * Un;
   XH   = q * (-c->R0 + c->Xvv * vp * vp + c->Xvr * vp * rp + c->Xrr * rp * rp + c->Xvvvv * vp * vp * vp * vp);
   YH   = q * (c->Yv * vp + c->Yr * rp + c->Yvvv * vp * vp * vp + c->Yvvr * vp * vp * rp + c->Yvrr * vp * rp * rp + c->Yrrr * rp * rp * rp);
   NH   = q * L * (c->Nv * vp + c->Nr * rp + c->Nvvv * vp * vp * vp + c->Nvvr * vp * vp * rp + c->Nvrr * vp * rp * rp + c->Nrrr * rp * rp * rp);
@@ -53,7 +64,7 @@ void ShipForces_Kernel(const ShipModel *M, PetscReal ur, PetscReal vr, PetscReal
   if (n > 0) {
     JP = uP / (n * DP);
     KT = c->k0 + c->k1 * JP + c->k2 * JP * JP;
-    XP = (1 - c->tP) * rho * n * n * DP * DP * DP * DP * KT;
+    XP = M->kP * n * n * KT;
   } else JP = KT = XP = 0;
 
   /* rudder (eqs. 18-27). u_P sqrt(1 + 8 K_T/(pi J^2)) is written sqrt(u_P^2 + 8 K_T n^2 D^2/pi)
@@ -61,13 +72,15 @@ void ShipForces_Kernel(const ShipModel *M, PetscReal ur, PetscReal vr, PetscReal
   betaR  = beta - c->lR * rp;
   gR     = ShipGammaR_Kernel(c, betaR);
   vR     = Un * gR * betaR;
-  s      = PetscSqrtReal(PetscMax(uP * uP + 8 * KT * n * n * DP * DP / PETSC_PI, 0.0));
+  s      = PetscSqrtReal(PetscMax(uP * uP + M->kS * KT * n * n, 0.0));
   uR     = c->eps * PetscSqrtReal(M->eta * PetscSqr(uP + c->kappa * (s - uP)) + (1 - M->eta) * uP * uP);
   alphaR = delta - PetscAtan2Real(vR, uR);
-  FN     = 0.5 * rho * M->p.AR * (uR * uR + vR * vR) * c->falpha * RudderLift(alphaR, M->p.rudder_stall);
-  XR     = -(1 - c->tR) * FN * PetscSinReal(delta);
-  YR     = -(1 + c->aH) * FN * PetscCosReal(delta);
-  NR     = -(c->xR + c->aH * c->xH) * L * FN * PetscCosReal(delta);
+  FN     = M->kR * (uR * uR + vR * vR) * RudderLift(alphaR, M->p.rudder_stall, M->sin_stall);
+  sd     = PetscSinReal(delta);
+  cd     = PetscCosReal(delta);
+  XR     = -(1 - c->tR) * FN * sd;
+  YR     = -(1 + c->aH) * FN * cd;
+  NR     = -M->kN * FN * cd;
 
   F[0] = XH + XR + XP;
   F[1] = YH + YR;
@@ -102,8 +115,8 @@ void ShipRHS_Kernel(const ShipModel *M, const PetscReal y[6], PetscReal delta, P
      u_r_dot = u_dot - u_c_dot with u_c_dot the body-frame rate of the current seen by the hull.
      For a uniform current this reduces exactly to the calm-water equations for (u_r, v_r, r). */
   const PetscReal m = M->m, mx = M->mx, my = M->my, xG = M->p.xG;
-  PetscReal       psi = y[2], u = y[3], v = y[4], r = y[5], ur = u - cs->uc, vr = v - cs->vc, rr = r - cs->rc;
-  PetscReal       F[3], b1, b2, b3, sp = PetscSinReal(psi), cp = PetscCosReal(psi);
+  PetscReal       u = y[3], v = y[4], r = y[5], ur = u - cs->uc, vr = v - cs->vc, rr = r - cs->rc;
+  PetscReal       F[3], b1, b2, b3, sp = cs->sp, cp = cs->cp;
 
   ShipForces_Kernel(M, ur, vr, rr, delta, n, F, NULL);
   b1      = F[0] + m * (v * r + xG * r * r) + my * vr * r + mx * cs->ucd;
@@ -117,10 +130,9 @@ void ShipRHS_Kernel(const ShipModel *M, const PetscReal y[6], PetscReal delta, P
   ydot[5] = (M->a22 * b3 - M->a32 * b2) / M->det;
 }
 
-/* body-frame components of an earth-frame vector */
-static inline void ToBody(PetscReal psi, PetscReal e, PetscReal nn, PetscReal *bx, PetscReal *by)
+/* body-frame components of an earth-frame vector, heading given by its sine and cosine */
+static inline void ToBody(PetscReal sp, PetscReal cp, PetscReal e, PetscReal nn, PetscReal *bx, PetscReal *by)
 {
-  PetscReal sp = PetscSinReal(psi), cp = PetscCosReal(psi);
   *bx = e * sp + nn * cp;
   *by = e * cp - nn * sp;
 }
@@ -131,21 +143,23 @@ void ShipSampleCurrent_Private(const ShipModel *M, BogazCurrent cur, PetscReal t
   PetscReal uv[2], duv[6], psi = y[2], sp = PetscSinReal(psi), cp = PetscCosReal(psi), xd, yd, aE, aN, ax, ay;
 
   cs->rc = 0;
+  cs->sp = sp;
+  cs->cp = cp;
   if (cur->kind == 0) {
-    ToBody(psi, cur->uniform[0], cur->uniform[1], &cs->uc, &cs->vc);
+    ToBody(sp, cp, cur->uniform[0], cur->uniform[1], &cs->uc, &cs->vc);
     cs->ucd     = y[5] * cs->vc;
     cs->vcd     = -y[5] * cs->uc;
     cs->outside = 0;
     return;
   }
   cs->outside = BogazCurrentSample(cur, t, y[0], y[1], &hint[1], uv, duv) ? 1 : 0;
-  ToBody(psi, uv[0], uv[1], &cs->uc, &cs->vc);
+  ToBody(sp, cp, uv[0], uv[1], &cs->uc, &cs->vc);
   /* rate of the current along the path, then its body-frame rate */
   xd = y[3] * sp + y[4] * cp;
   yd = y[3] * cp - y[4] * sp;
   aE = duv[0] + duv[2] * xd + duv[3] * yd;
   aN = duv[1] + duv[4] * xd + duv[5] * yd;
-  ToBody(psi, aE, aN, &ax, &ay);
+  ToBody(sp, cp, aE, aN, &ax, &ay);
   cs->ucd = ax + y[5] * cs->vc;
   cs->vcd = ay - y[5] * cs->uc;
   if (M->npoints == 3 && !cs->outside) {
@@ -154,8 +168,8 @@ void ShipSampleCurrent_Private(const ShipModel *M, BogazCurrent cur, PetscReal t
     PetscReal h = 0.5 * M->p.L, ub[2], us[2], bx, by, sx, sy;
     if (BogazCurrentSample(cur, t, y[0] + h * sp, y[1] + h * cp, &hint[0], ub, NULL)) ub[0] = uv[0], ub[1] = uv[1];
     if (BogazCurrentSample(cur, t, y[0] - h * sp, y[1] - h * cp, &hint[2], us, NULL)) us[0] = uv[0], us[1] = uv[1];
-    ToBody(psi, ub[0], ub[1], &bx, &by);
-    ToBody(psi, us[0], us[1], &sx, &sy);
+    ToBody(sp, cp, ub[0], ub[1], &bx, &by);
+    ToBody(sp, cp, us[0], us[1], &sx, &sy);
     cs->uc = (bx + 4 * cs->uc + sx) / 6;
     cs->vc = (by + 4 * cs->vc + sy) / 6;
     cs->rc = (by - sy) / M->p.L;
@@ -231,6 +245,44 @@ static inline PetscReal RudderAfter(const ShipParticulars *p, PetscReal d0, Pets
   return d0 + PetscMax(-step, PetscMin(step, target - d0));
 }
 
+/* RK4 at the fixed step dt (the last step shortened to land on tend). */
+static void AdvanceRK4(Ship ship, BogazCurrent cur, PetscReal n, PetscReal delta_cmd, PetscReal tend, PetscReal dt, PetscReal y[6], PetscReal *tp,
+                       PetscReal *dp, PetscInt hint[3], PetscBool *outside)
+{
+  const ShipModel *M = &ship->model;
+  PetscReal        t = *tp, d = *dp;
+
+  while (t < tend) {
+    PetscReal h = tend - t, yn[6], d1;
+    int       out;
+    if (h > dt * (1 + 1e-9)) h = dt;
+    d1 = RudderAfter(&M->p, d, delta_cmd, h);
+    for (int i = 0; i < 6; i++) yn[i] = y[i];
+    out = StepRK4(M, cur, t, h, yn, d, d1, n, hint, &ship->nrhs);
+    if (out) {
+      if (outside) *outside = PETSC_TRUE;
+      break;
+    }
+    for (int i = 0; i < 6; i++) y[i] = yn[i];
+    d = d1;
+    t = (h == tend - t) ? tend : t + h;
+  }
+  *tp = t;
+  *dp = d;
+}
+
+PetscErrorCode ShipAdvanceFixed_Private(Ship ship, BogazCurrent cur, PetscReal n, PetscReal delta_cmd, PetscReal tend, PetscReal dt, ShipState *st,
+                                        PetscBool *outside)
+{
+  PetscReal y[6] = {st->x, st->y, st->psi, st->u, st->v, st->r}, t = st->t, d = st->delta;
+
+  PetscFunctionBegin;
+  if (outside) *outside = PETSC_FALSE;
+  AdvanceRK4(ship, cur, n, delta_cmd, tend, dt, y, &t, &d, st->hint, outside);
+  st->x = y[0], st->y = y[1], st->psi = y[2], st->u = y[3], st->v = y[4], st->r = y[5], st->delta = d, st->t = t;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode ShipAdvance(Ship ship, BogazCurrent cur, PetscReal n, PetscReal delta_cmd, PetscReal tend, ShipState *st,
                            PetscBool *outside)
 {
@@ -242,22 +294,7 @@ PetscErrorCode ShipAdvance(Ship ship, BogazCurrent cur, PetscReal n, PetscReal d
   PetscCheck(!PetscIsInfOrNanReal(delta_cmd), ship->comm, PETSC_ERR_FP, "rudder order is not a finite number");
   if (outside) *outside = PETSC_FALSE;
   if (ship->integrator == SHIP_INTEGRATOR_RK4) {
-    const PetscReal dt = ship->dt_used;
-    while (t < tend) {
-      PetscReal h = tend - t, yn[6], d1;
-      int       out;
-      if (h > dt * (1 + 1e-9)) h = dt;
-      d1 = RudderAfter(&M->p, d, delta_cmd, h);
-      PetscCall(PetscArraycpy(yn, y, 6));
-      out = StepRK4(M, cur, t, h, yn, d, d1, n, st->hint, &ship->nrhs);
-      if (out) {
-        if (outside) *outside = PETSC_TRUE;
-        break;
-      }
-      PetscCall(PetscArraycpy(y, yn, 6));
-      d = d1;
-      t = (h == tend - t) ? tend : t + h;
-    }
+    AdvanceRK4(ship, cur, n, delta_cmd, tend, ship->dt_used, y, &t, &d, st->hint, outside);
   } else {
     PetscReal h = ship->dt_used, hmax = 10 * ship->dt_used;
     while (t < tend) {

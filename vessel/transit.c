@@ -41,6 +41,35 @@ PetscErrorCode ShipTransitLaneHalfWidth(BogazGeometry geom, PetscReal x, PetscRe
   PetscFunctionReturn(0);
 }
 
+/* Lane half-width along the route, tabulated lazily every LANE_DS m of route arc length and
+   interpolated linearly: BogazGeometryChainage scans the whole centreline, and calling it at
+   every control step cost a fifth of a transit. */
+#define LANE_DS 25.0
+typedef struct {
+  BogazGeometry geom;
+  ShipRoute     route;
+  PetscInt      n;
+  PetscReal    *half; /* NAN until computed */
+} LaneTable;
+
+static PetscErrorCode LaneTableHalf(LaneTable *T, PetscReal s, PetscReal *half)
+{
+  PetscInt  k = (PetscInt)PetscFloorReal(s / LANE_DS);
+  PetscReal w;
+
+  PetscFunctionBegin;
+  k = PetscMax(0, PetscMin(T->n - 2, k));
+  for (PetscInt j = k; j <= k + 1; j++)
+    if (T->half[j] != T->half[j]) {
+      PetscReal p[2];
+      ShipRoutePoint(T->route, j * LANE_DS, p, NULL);
+      PetscCall(ShipTransitLaneHalfWidth(T->geom, p[0], p[1], &T->half[j]));
+    }
+  w     = PetscMax(0.0, PetscMin(1.0, s / LANE_DS - k));
+  *half = (1 - w) * T->half[k] + w * T->half[k + 1];
+  PetscFunctionReturn(0);
+}
+
 /* Crossing of the step a->b with the polyline of a line; returns 1 and the parameter w on the
    step and the distance along the line. */
 static int CrossLine(const BogazLine *ln, const PetscReal a[2], const PetscReal b[2], PetscReal *w, PetscReal *along)
@@ -72,6 +101,7 @@ PetscErrorCode ShipTransitRun(Ship ship, ShipAutopilot ap, BogazCurrent cur, Shi
   const BogazLine *stations = NULL, *checks = NULL;
   const PetscReal  dtc = 1.0; /* control interval, s */
   PetscBool        outside;
+  LaneTable        lane = {geom, route, 0, NULL};
 
   PetscFunctionBegin;
   PetscCall(PetscMemzero(res, sizeof(*res)));
@@ -123,6 +153,9 @@ PetscErrorCode ShipTransitRun(Ship ship, ShipAutopilot ap, BogazCurrent cur, Shi
   for (PetscInt i = 0; i < nck; i++) res->check[i].index = checks[i].index;
   PetscCall(PetscMalloc1(NCOL * cap, &res->track));
 
+  lane.n = (PetscInt)(len / LANE_DS) + 2;
+  PetscCall(PetscMalloc1(lane.n, &lane.half));
+  for (PetscInt i = 0; i < lane.n; i++) lane.half[i] = NAN;
   ShipRouteProject(route, st.x, st.y, &seg, &s, &e);
   prev[0] = st.x, prev[1] = st.y, prev_off = e;
   t_out   = 0;
@@ -139,7 +172,7 @@ PetscErrorCode ShipTransitRun(Ship ship, ShipAutopilot ap, BogazCurrent cur, Shi
     }
     res->max_offset = PetscMax(res->max_offset, PetscAbsReal(e));
     if (geom) {
-      PetscCall(ShipTransitLaneHalfWidth(geom, st.x, st.y, &half));
+      PetscCall(LaneTableHalf(&lane, s, &half));
       if (PetscAbsReal(e) - half > res->lane_excess) {
         res->lane_excess   = PetscAbsReal(e) - half;
         res->lane_excess_s = s;
@@ -202,6 +235,7 @@ PetscErrorCode ShipTransitRun(Ship ship, ShipAutopilot ap, BogazCurrent cur, Shi
     }
   }
   res->duration = st.t;
+  PetscCall(PetscFree(lane.half));
   PetscCall(ShipAutopilotGetStats(ap, &res->stats));
   PetscFunctionReturn(0);
 }

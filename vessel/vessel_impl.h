@@ -18,7 +18,17 @@ typedef struct {
   /* mass matrix of (u_dot, v_dot, r_dot): a11 u_dot = ..., [a22 a23; a32 a33] [v_dot r_dot] = ... */
   PetscReal        a11, a22, a23, a32, a33, det;
   PetscInt         npoints;            /* current sampling points, 1 or 3 */
+  /* constant factors of the force kernel, set up once (ShipModelSetUpConstants_Private) */
+  PetscReal        kH;                 /* 1/2 rho L d */
+  PetscReal        kP;                 /* (1 - t_P) rho D_P^4 */
+  PetscReal        kS;                 /* 8 D_P^2 / pi */
+  PetscReal        kR;                 /* 1/2 rho A_R f_alpha */
+  PetscReal        kN;                 /* (x'_R + a_H x'_H) L */
+  PetscReal        sin_stall;          /* sin of the stall angle */
 } ShipModel;
+
+/* Fill the constant factors of the force kernel from p, c and rho. */
+void ShipModelSetUpConstants_Private(ShipModel *M);
 
 /* Diagnostic detail of one force evaluation (tests of the documented pitfalls). */
 typedef struct {
@@ -40,6 +50,7 @@ PetscReal ShipGammaR_Kernel(const ShipCoefficients *c, PetscReal betaR);
    (u_c_dot, v_c_dot) along the path. */
 typedef struct {
   PetscReal uc, vc, rc, ucd, vcd;
+  PetscReal sp, cp; /* sin and cos of the heading the sample was taken at (reused by the RHS) */
   int       outside;
 } ShipCurrentSample;
 
@@ -47,6 +58,11 @@ typedef struct {
    the current cs. Pure. */
 void ShipRHS_Kernel(const ShipModel *M, const PetscReal y[6], PetscReal delta, PetscReal n, const ShipCurrentSample *cs,
                     PetscReal ydot[6]);
+
+/* ShipAdvance with RK4 at the step dt (s) whatever the ship's integrator (the rudder program's
+   look-ahead simulations). */
+PetscErrorCode ShipAdvanceFixed_Private(Ship ship, BogazCurrent cur, PetscReal n, PetscReal delta_cmd, PetscReal tend, PetscReal dt, ShipState *st,
+                                        PetscBool *outside);
 
 /* Sample the current for the hull at state y (bow/midship/stern as M->npoints says). Pure. */
 void ShipSampleCurrent_Private(const ShipModel *M, BogazCurrent cur, PetscReal t, const PetscReal y[6], PetscInt hint[3],

@@ -305,12 +305,51 @@ static PetscErrorCode TestContainer(void)
   PetscFunctionReturn(0);
 }
 
+/* The automatic RK4 step (0.1 L/U, at most 2 s) against a step 8 times shorter: the 35 deg
+   turning indices of KVLCC2 and of the 50, 125 and 200 m regression ships agree within 0.05 %
+   (track sampled at every step, so that only the integration differs). */
+static PetscErrorCode TestAutomaticStep(void)
+{
+  PetscFunctionBegin;
+  for (int s = 0; s < 4; s++) {
+    const PetscReal loa[4] = {0, 50, 125, 200};
+    PetscReal       idx[2][3], dt0 = 0;
+    for (int k = 0; k < 2; k++) {
+      Ship                ship;
+      ShipManoeuvreSpec   spec;
+      ShipManoeuvreResult r;
+      ShipParticulars     p;
+      PetscCall(ShipCreate(PETSC_COMM_WORLD, &ship));
+      if (s) PetscCall(ShipSetLOA(ship, loa[s]));
+      PetscCall(ShipSetUp(ship));
+      PetscCall(ShipGetParticulars(ship, &p));
+      if (!k) dt0 = ship->dt_used;
+      else {
+        PetscCall(ShipSetIntegrator(ship, SHIP_INTEGRATOR_RK4, dt0 / 8, 1e-6));
+        PetscCall(ShipSetUp(ship));
+      }
+      PetscCall(ShipManoeuvreSpecDefault(&spec));
+      spec.speed     = p.service_speed;
+      spec.sample_dt = ship->dt_used;
+      PetscCall(ShipManoeuvreRun(ship, &spec, &r));
+      idx[k][0] = r.advance, idx[k][1] = r.tactical_diameter, idx[k][2] = r.t90;
+      PetscCall(ShipManoeuvreResultReset(&r));
+      PetscCall(ShipDestroy(&ship));
+    }
+    EXPECT(dt0 > 0.099 && dt0 <= 2.0, "automatic step %g s outside [0.1, 2] s", (double)dt0);
+    for (int i = 0; i < 3; i++) EXPECT(PetscAbsReal(idx[0][i] / idx[1][i] - 1) < 5e-4, "%s: turning index %d at the automatic step %.3f s is %.4f, at %.4f s %.4f", s ? "regression ship" : "KVLCC2", i, (double)dt0, (double)idx[0][i], (double)(dt0 / 8), (double)idx[1][i]);
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s %3.0f m: automatic step %.2f s: advance %.2f m (%.2f m at dt/8), tactical %.2f m (%.2f m), t90 %.2f s (%.2f s)\n", s ? "LOA" : "KVLCC2", (double)(s ? loa[s] : 325.5), (double)dt0, (double)idx[0][0], (double)idx[1][0], (double)idx[0][1], (double)idx[1][1], (double)idx[0][2], (double)idx[1][2]));
+  }
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode Run(void)
 {
   PetscFunctionBegin;
   PetscCall(TestZeroRudder());
   PetscCall(TestMirror());
   PetscCall(TestKVLCC2());
+  PetscCall(TestAutomaticStep());
   PetscCall(TestUniformCurrent());
   PetscCall(TestPitfalls());
   PetscCall(TestDeterminism());
