@@ -37,8 +37,14 @@ build: deps $(BUILD)/build.ninja
 	ninja -C $(BUILD)
 
 # The main job on the built-in Bosphorus data: mesh -> current sweep -> risk for three delta eta
-# (mean, high, orkoz) -> figures and a report in $(OUT)/.
+# (mean, high, orkoz) -> a transient orkoz event and the risk during it -> figures and a report
+# in $(OUT)/.
 DEMO_DETA := 0.35 0.77 -0.20
+# The orkoz event (data/bosphorus/orkoz-event.txt) on an 80 m mesh, and the traffic entering at
+# 0 h (its three calm hours: the mean state on the same mesh), 6 h (delta eta falling), 9 h (the
+# reversal) and 12 h (recovery).
+EVENT_RES   := 80
+EVENT_ENTRY := 0 21600 32400 43200
 demo: build
 	@mkdir -p $(OUT)
 	./$(BUILD)/mesh/swe-mesh --out $(OUT)/bosphorus-mesh.h5
@@ -51,6 +57,12 @@ demo: build
 	$(PYTHON) examples/plot_currents.py $(OUT)/bosphorus-scenarios.h5 --delta-eta -0.20 --out $(OUT)/currents_-0.20.png
 	$(PYTHON) examples/plot_risk_map.py $(OUT)/risk_+0.35.geojson --out $(OUT)/risk_+0.35.png
 	$(PYTHON) examples/compare_risk.py $(OUT)/risk_*.json --out $(OUT)/risk_comparison
+	./$(BUILD)/solver/swe-solve --resolution $(EVENT_RES) --event data/bosphorus/orkoz-event.txt --out $(OUT)/orkoz-event.h5
+	for t in $(EVENT_ENTRY); do \
+	  ./$(BUILD)/risk/traffic-risk --scenario $(OUT)/orkoz-event.h5 --scenario-name event_orkoz --time $$t --out $(OUT)/orkoz_risk_$$t.h5 > $(OUT)/orkoz_risk_$$t.txt || exit 1; \
+	done
+	$(PYTHON) examples/orkoz_event.py $(OUT)/orkoz-event.h5 $(foreach t,$(filter-out 0,$(EVENT_ENTRY)),$(OUT)/orkoz_risk_$(t).json) \
+	  --mean $(OUT)/orkoz_risk_0.json --out $(OUT)/orkoz_event
 	$(PYTHON) examples/demo_report.py $(OUT)
 	@echo "bogaz demo: look at $(OUT)/REPORT.md (figures and tables); scenario and risk files in $(OUT)/ (HDF5 + XDMF for ParaView, GeoJSON for QGIS)"
 

@@ -27,8 +27,9 @@ def text(v):
     return v.decode("utf-8", "replace") if isinstance(v, bytes) else str(v)
 
 
-def read_scenario(tool, path, delta_eta=None, name=None):
-    """Mesh arrays and one steady scenario (by delta eta in m, or by group name)."""
+def read_scenario(tool, path, delta_eta=None, name=None, time=None):
+    """Mesh arrays and one scenario (by delta eta in m, or by group name). A transient scenario
+    needs `time` (s): its output level nearest that time is read, and sc["time_s"] says which."""
     np, h5py, _ = modules(tool)
     if not os.path.exists(path):
         fail(tool, f"{path} does not exist")
@@ -54,9 +55,26 @@ def read_scenario(tool, path, delta_eta=None, name=None):
         elif name not in groups:
             fail(tool, f"{path} has no scenario '{name}'")
         g = groups[name]
+        kind = text(g.attrs.get("kind", "steady"))
+        if kind == "transient":
+            if time is None:
+                fail(tool, f"scenario {name} of {path} is a transient event: give a time (--time)")
+            if "time_s" not in g:
+                fail(tool, f"scenario {name} of {path} has no dataset time_s")
+            times = g["time_s"][...]
+            k = int(np.argmin(np.abs(times - time)))
+            if not times[0] - 1e-9 <= time <= times[-1] + 1e-9:
+                fail(tool, f"time {time:g} s is outside scenario {name}, which runs from {times[0]:g} s to {times[-1]:g} s")
+            lev = f"t{k:06d}"
+            if lev not in g:
+                fail(tool, f"scenario {name} of {path} has no level {lev}")
+            g = g[lev]
+        elif time is not None:
+            fail(tool, f"scenario {name} of {path} is steady: a time applies to transient events only")
         sc = {k: g[k][...] for k in g if isinstance(g[k], h5py.Dataset)}
         sc["attrs"] = {k: g.attrs[k] for k in g.attrs}
         sc["name"] = name
+        sc["kind"] = kind
     n = len(mesh["nodes"])
     for k in ("u", "v"):
         if k not in sc or sc[k].shape != (n,):
@@ -64,6 +82,41 @@ def read_scenario(tool, path, delta_eta=None, name=None):
         if not np.all(np.isfinite(sc[k])):
             fail(tool, f"scenario {name}: dataset {k} has non-finite values")
     return mesh, sc
+
+
+def read_event(tool, path, name=None):
+    """The time series of a transient scenario (the only one, or the one named): per output level
+    time_s, delta_eta_m, wind_speed_ms, wind_from_deg, station_flux_m3s (levels x stations) and
+    region_north_going_share (levels x regions); region names from the mesh."""
+    np, h5py, _ = modules(tool)
+    if not os.path.exists(path):
+        fail(tool, f"{path} does not exist")
+    try:
+        f = h5py.File(path, "r")
+    except OSError as e:
+        fail(tool, f"{path} is not a readable HDF5 file ({e})")
+    with f:
+        if text(f.attrs.get("bogaz_format", "")) != "bogaz-scenario":
+            fail(tool, f"{path} is not a bogaz scenario file (bogaz_format attribute)")
+        groups = f["scenarios"]
+        events = [g for g in groups if text(groups[g].attrs.get("kind", "")) == "transient"]
+        if name is None:
+            if len(events) != 1:
+                fail(tool, f"{path} has {len(events)} transient scenarios ({', '.join(events) or 'none'}): name one")
+            name = events[0]
+        elif name not in events:
+            fail(tool, f"{path} has no transient scenario '{name}' (transient: {', '.join(events) or 'none'})")
+        g = groups[name]
+        times = g["time_s"][...]
+        ev = {"name": name, "time_s": times}
+        for key in ("delta_eta_m", "wind_speed_ms", "wind_from_deg"):
+            ev[key] = np.array([float(g[f"t{k:06d}"].attrs.get(key, np.nan)) for k in range(len(times))])
+        for key in ("station_flux_m3s", "region_north_going_share"):
+            if all(key in g[f"t{k:06d}"] for k in range(len(times))):
+                ev[key] = np.array([g[f"t{k:06d}"][key][...] for k in range(len(times))])
+        m = f["mesh"]
+        ev["region_names"] = [text(s) for s in m["triangle_region"].attrs["region_names"]] if "triangle_region" in m else []
+    return ev
 
 
 def scenario_list(tool, path):

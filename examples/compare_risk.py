@@ -17,6 +17,15 @@ def num(x):
     return float("nan") if x is None else float(x)
 
 
+def acc_total(r):
+    """Expected accidents per year of a region (all types) and its interval (nan where none)."""
+    x = r.get("accidents_total")
+    if x is None:
+        x = sum(num(r["accidents_per_year"][k]) for k in KINDS)
+    ci = r.get("accidents_total_interval") or [None, None]
+    return num(x), (num(ci[0]), num(ci[1]))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("summaries", nargs="+", help="traffic-risk JSON summaries (risk.json), two or more")
@@ -25,11 +34,13 @@ def main():
     if len(args.summaries) < 2:
         bf.fail(TOOL, "give two or more summaries to compare")
     runs = sorted((bf.read_summary(TOOL, p) for p in args.summaries), key=lambda s: s["delta_eta_m"])
+    detas = [s["delta_eta_m"] for s in runs]
+    if len(set(f"{d:+.2f}" for d in detas)) != len(detas):
+        bf.fail(TOOL, "two summaries have the same delta eta (to 0.01 m): compare results of different delta eta")
     names = [r["name"] for r in runs[0]["regions"]]
     for s in runs[1:]:
         if [r["name"] for r in s["regions"]] != names:
             bf.fail(TOOL, "the summaries do not have the same regions")
-    detas = [s["delta_eta_m"] for s in runs]
     rows = []
     for i, name in enumerate(names):
         row = {"region": name}
@@ -38,7 +49,10 @@ def main():
             d = f"{s['delta_eta_m']:+.2f}"
             row[f"collision {d}"] = num(r["collision"])
             row[f"grounding {d}"] = num(r["grounding"])
-            row[f"accidents {d}"] = sum(num(r["accidents_per_year"][k]) for k in KINDS)
+            row[f"accidents {d}"], ci = acc_total(r)
+            row[f"collision {d} lo"], row[f"collision {d} hi"] = (num(x) for x in (r.get("collision_interval") or [None, None]))
+            row[f"grounding {d} lo"], row[f"grounding {d} hi"] = (num(x) for x in (r.get("grounding_interval") or [None, None]))
+            row[f"accidents {d} lo"], row[f"accidents {d} hi"] = ci
         rows.append(row)
     cols = list(rows[0].keys())
     tmp = args.out + ".csv.tmp"
@@ -71,21 +85,35 @@ def main():
     with open(tmp, "w") as f:
         f.write("\n".join(lines) + "\n")
     os.replace(tmp, args.out + ".md")
-    # figure: accidents per region against delta eta, with intervals where the method gives them
+    # figure: collision, grounding and accidents per region against delta eta, with the 95 %
+    # intervals where the method gives them (Monte Carlo, LHS; the discretised method has none)
     np, _, plt = bf.modules(TOOL)
-    fig, axes = plt.subplots(1, 2, figsize=(13, 6))
+    fig, axes = plt.subplots(1, 3, figsize=(18, 7.5))
+    any_ci = False
+    span = (max(detas) - min(detas)) or 1.0
     for i, name in enumerate(names):
-        axes[0].plot(detas, [rows[i][f"grounding {d:+.2f}"] for d in detas], marker="o", label=name)
-        axes[1].plot(detas, [rows[i][f"accidents {d:+.2f}"] for d in detas], marker="o", label=name)
-    axes[0].set_ylabel("ramming/grounding Λ (ships per year)")
-    axes[1].set_ylabel("expected accidents per year (IWRAP-style, all types)")
+        x = np.array(detas) + (i - (len(names) - 1) / 2) * 0.004 * span  # side by side where intervals overlap
+        for a, key in zip(axes, ("collision", "grounding", "accidents")):
+            y = np.array([rows[i][f"{key} {d:+.2f}"] for d in detas])
+            lo = np.array([rows[i][f"{key} {d:+.2f} lo"] for d in detas])
+            hi = np.array([rows[i][f"{key} {d:+.2f} hi"] for d in detas])
+            if np.all(np.isfinite(lo)) and np.all(np.isfinite(hi)):
+                any_ci = True
+                a.errorbar(x, y, yerr=[np.clip(y - lo, 0, y), np.maximum(hi - y, 0)], marker="o", ms=4, capsize=3, color=f"C{i % 10}", label=name)
+            else:
+                a.plot(x, y, marker="o", ms=4, color=f"C{i % 10}", label=name)
+    axes[0].set_ylabel("collision ξ = Q_N Q_S P(overlap) (1/year²)")
+    axes[1].set_ylabel("ramming/grounding Λ (ships per year)")
+    axes[2].set_ylabel("expected accidents per year (IWRAP-style, all types)")
     for a in axes:
         a.set_xlabel("sea-level difference Δη, Black Sea − Marmara (m)")
         a.axvline(0, color="0.6", lw=0.8)
         a.grid(alpha=0.3)
-    axes[1].legend(fontsize=7, loc="best")
-    fig.suptitle("Bosphorus risk per region against Δη (negative Δη: orkoz, north-going flow)")
-    fig.tight_layout()
+    handles, labels = axes[2].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=5, fontsize=8)
+    fig.tight_layout(rect=(0, 0.09, 1, 0.96))
+    fig.suptitle("risk per region against Δη (negative Δη: orkoz, north-going flow); "
+                 + ("bars: 95 % intervals" if any_ci else "discretised method: no sampling intervals"))
     bf.save(fig, args.out + ".png")
     print(f"{TOOL}: wrote {args.out}.md, {args.out}.csv, {args.out}.png")
 

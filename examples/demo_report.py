@@ -39,7 +39,15 @@ def main():
     if os.path.exists(md):
         with open(md) as f:
             lines += [f.read().strip(), ""]
-    lines += ["![risk against Δη](risk_comparison.png)", "![risk map at +0.35 m](risk_+0.35.png)", "",
+    lines += ["![risk against Δη](risk_comparison.png)", "![risk map at +0.35 m](risk_+0.35.png)", ""]
+    ev = os.path.join(d, "orkoz_event.md")
+    if os.path.exists(ev):
+        with open(ev) as f:
+            text = f.read().strip().split("\n", 1)[1]  # the example's own title gives way to a section
+        lines += ["## A transient orkoz event (swe-solve --event, traffic-risk --time)", "",
+                  "The event of `data/bosphorus/orkoz-event.txt` on an 80 m mesh; the row \"mean state\" is the traffic "
+                  "entering at 0 h, in the event's three calm hours: the mean state on that mesh.", text.strip(), ""]
+    lines += [
               "The ship runs use the LOS-PID autopilot with the pilot handling error ε; the study's "
               "manoeuvre decider is selectable (`--autopilot study`) but does not yet keep a perfect pilot "
               "in lane (see README). Expected accidents are IWRAP-style candidates × IALA causation factors."]

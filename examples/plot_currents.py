@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Current map of a scenario: speed colours over the coastline, direction arrows, north-going (orkoz) areas outlined."""
+"""Current map of a scenario: speed colours over the coastline, direction arrows, north-going (orkoz) areas outlined.
+
+A steady scenario is chosen by --delta-eta; a transient event by --scenario-name and --time (its
+output level nearest that time)."""
 import argparse
 import os
 import sys
@@ -11,47 +14,77 @@ import bogaz_files as bf  # noqa: E402
 TOOL = "plot_currents"
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("scenario", help="scenario file of swe-solve")
-    ap.add_argument("--delta-eta", type=float, default=0.35, help="the scenario's delta eta, m (default 0.35)")
-    ap.add_argument("--out", default=None, help="PNG to write (default currents_<delta eta>.png)")
-    ap.add_argument("--vmax", type=float, default=None, help="top of the speed colour scale, m/s (default: the peak)")
-    args = ap.parse_args()
-    np, _, plt = bf.modules(TOOL)
-    mesh, sc = bf.read_scenario(TOOL, args.scenario, args.delta_eta)
-    out = args.out or f"currents_{args.delta_eta:+.2f}.png"
+def draw(ax, np, mesh, sc, title, vmax=None, colorbar=True, fig=None):
+    """Speed colours, walls, north-going outline and direction arrows of one field on ax."""
+    from matplotlib.collections import LineCollection
     xy = mesh["nodes"] / 1000.0
     tri = mesh["triangles"]
     u, v = sc["u"], sc["v"]
     speed = np.hypot(u, v)
-    fig, ax = plt.subplots(figsize=(8, 11))
     tpc = ax.tripcolor(xy[:, 0], xy[:, 1], tri, speed, shading="gouraud", cmap="viridis", vmin=0,
-                       vmax=args.vmax or max(float(speed.max()), 1e-3))
-    fig.colorbar(tpc, ax=ax, shrink=0.6, label="surface current speed (m/s)")
+                       vmax=vmax or max(float(speed.max()), 1e-3))
+    if colorbar:
+        fig.colorbar(tpc, ax=ax, shrink=0.6, label="surface current speed (m/s)")
     wall = mesh["boundary_edges"][mesh["boundary_tags"] == 1]
-    from matplotlib.collections import LineCollection
     ax.add_collection(LineCollection(xy[wall], colors="k", linewidths=0.7))
-    if "north_going" in sc and sc["north_going"].any():
-        ax.tricontour(xy[:, 0], xy[:, 1], tri, sc["north_going"], levels=[0.5], colors="red", linewidths=1.0)
-        ax.plot([], [], color="red", label="north-going current (orkoz)")
-    # arrows on a regular grid of nodes: every k-th node sorted by position, thinned by distance
+    north = "north_going" in sc and sc["north_going"].any()
+    if north:
+        # hatched, so that a strait-wide reversal reads as one area rather than as outlines of the
+        # few places still going south
+        import matplotlib
+        with matplotlib.rc_context({"hatch.color": "red", "hatch.linewidth": 0.6}):
+            ax.tricontourf(xy[:, 0], xy[:, 1], tri, sc["north_going"].astype(float), levels=[0.5, 1.5], colors="none", hatches=["//"])
+        ax.tricontour(xy[:, 0], xy[:, 1], tri, sc["north_going"].astype(float), levels=[0.5], colors="red", linewidths=0.8)
+        from matplotlib.patches import Patch
+        ax.add_artist(ax.legend(handles=[Patch(facecolor="none", edgecolor="red", hatch="//", label="north-going current (orkoz)")],
+                                loc="lower right", fontsize=8))
+    # arrows at a fixed random sample of nodes (the same nodes in every map of one mesh)
     rng = np.random.default_rng(1)
     pick = rng.choice(len(xy), size=min(600, len(xy)), replace=False)
     keep = speed[pick] > 0.02 * max(float(speed.max()), 1e-9)
     p = pick[keep]
     ax.quiver(xy[p, 0], xy[p, 1], u[p] / (speed[p] + 1e-12), v[p] / (speed[p] + 1e-12), color="white",
               scale=60, width=0.002, headwidth=4, alpha=0.8)
-    a = sc["attrs"]
-    flux = sc.get("station_flux_m3s")
-    ax.set_title(f"delta eta {args.delta_eta:+.2f} m: peak {speed.max():.2f} m/s"
-                 + (f", flux {np.median(flux):,.0f} m³/s (positive southward)" if flux is not None else "")
-                 + f"\nwind {float(a.get('wind_speed_ms', 0)):.0f} m/s from {float(a.get('wind_from_deg', 0)):.0f}°")
+    ax.set_title(title, fontsize=10)
     ax.set_aspect("equal")
     ax.set_xlabel(f"easting (km, {bf.text(mesh.get('crs', 'UTM 35N'))})")
     ax.set_ylabel("northing (km)")
-    if "north_going" in sc and sc["north_going"].any():
-        ax.legend(loc="lower right", fontsize=8)
+    return tpc
+
+
+def describe(np, sc, narrow=False):
+    """Title lines: time (transient levels), delta eta, peak speed, flux and wind of a field."""
+    a = sc["attrs"]
+    speed = np.hypot(sc["u"], sc["v"])
+    flux = sc.get("station_flux_m3s")
+    when = f"t = {float(a['time_s']) / 3600:.1f} h, " if "time_s" in a else ""
+    sep = "\n" if narrow else ", "
+    return (f"{when}Δη {float(a.get('delta_eta_m', np.nan)):+.2f} m: peak {speed.max():.2f} m/s"
+            + (f"{sep}flux {np.median(flux):,.0f} m³/s (+ southward)" if flux is not None else "")
+            + f"\nwind {float(a.get('wind_speed_ms', 0)):.0f} m/s from {float(a.get('wind_from_deg', 0)):.0f}°")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("scenario", help="scenario file of swe-solve")
+    ap.add_argument("--delta-eta", type=float, default=None, help="the steady scenario's delta eta, m (default 0.35)")
+    ap.add_argument("--scenario-name", default=None, help="choose the scenario by name instead (e.g. event_orkoz)")
+    ap.add_argument("--time", type=float, default=None, help="transient scenarios: time on the event's clock, s")
+    ap.add_argument("--out", default=None, help="PNG to write (default currents_<delta eta>.png or currents_<name>_<time>.png)")
+    ap.add_argument("--vmax", type=float, default=None, help="top of the speed colour scale, m/s (default: the peak)")
+    args = ap.parse_args()
+    if args.delta_eta is not None and args.scenario_name is not None:
+        bf.fail(TOOL, "--delta-eta and --scenario-name both choose the scenario: give one")
+    np, _, plt = bf.modules(TOOL)
+    if args.scenario_name is None:
+        de = 0.35 if args.delta_eta is None else args.delta_eta
+        mesh, sc = bf.read_scenario(TOOL, args.scenario, de, time=args.time)
+        out = args.out or f"currents_{de:+.2f}.png"
+    else:
+        mesh, sc = bf.read_scenario(TOOL, args.scenario, name=args.scenario_name, time=args.time)
+        out = args.out or f"currents_{args.scenario_name}_{args.time or 0:.0f}.png"
+    fig, ax = plt.subplots(figsize=(8, 11))
+    draw(ax, np, mesh, sc, describe(np, sc), args.vmax, fig=fig)
     fig.tight_layout()
     bf.save(fig, out)
     print(f"{TOOL}: wrote {out}")
