@@ -13,6 +13,10 @@ mpiexec = find_program('mpiexec', required : false)
 if mpiexec.found()
   test('study_ranks', find_program('ranks.sh'), args : [test_study_exe], suite : ['risk', 'mpi'], timeout : 300,
     is_parallel : false)
+  if python3.found()
+    test('traffic_risk_ranks', python3, args : [files('test_tool_ranks.py'), traffic_risk, write_scenario, mpiexec.full_path()],
+      suite : ['risk', 'mpi'], timeout : 900, is_parallel : false)
+  endif
 endif
 
 if python3.found()
