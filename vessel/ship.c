@@ -101,19 +101,32 @@ static PetscErrorCode HullKVLCC2(const ShipParticulars *p, ShipCoefficients *c)
 }
 
 /* Regression set following L, B, d, C_b:
-   - linear derivatives of Kijima et al. (1990) (Y'_r after Inoue): k = 2d/L,
-     Y'_v = -(pi k/2 + 1.4 C_b B/L), Y'_r = pi k/4, N'_v = -k, N'_r = -(0.54 k - k^2);
-   - non-linear derivatives and X'_vv, X'_vr, X'_rr, X'_vvvv of Yoshimura & Masumoto (2012);
+   - linear derivatives of Kijima et al. (1990): k = 2d/L, Y'_v = -(pi k/2 + 1.4 C_b B/L),
+     N'_v = -k, N'_r = -(0.54 k - k^2); Y'_r = m'_x + 0.5 C_b B/L of Yoshimura & Masumoto (2012)
+     (Kijima's Y'_r - (m' + m'_x) = -1.5 C_b B/L gives the same 0.088 at KVLCC2's proportions,
+     its captive tests 0.083; the pi k/4 used before gave 0.102);
+   - non-linear derivatives and X'_vv, X'_vr, X'_rr, X'_vvvv of Yoshimura & Masumoto (2012), except
+     N'_vrr: their -(0.075 (1 - C_b) L/B + 0.098) is negative, of the opposite sign to Kijima et
+     al.'s (1990) N'_vrr = -N'_beta_rr = 0.5 C_b d/B - 0.05 and to KVLCC2's captive tests (+0.055).
+     With it the coupling moment N'_vrr v' r'^2 pushes a turning full-form ship further into the
+     turn: steady r' L/U of 1.1 (KVLCC2) to 2.4 (LOA 100 m, a circle smaller than the ship) and
+     85 % speed loss in the 35 deg turn. The full hulls of the LOA family (C_b 0.74-0.80) lie at the
+     top of Yoshimura & Masumoto's database of fine merchant ships and fishing vessels; Kijima's
+     regression is used for this term;
    - added masses of Clarke et al. (1983) for m'_y, J'_z, and m'_x = 0.05 m';
-   - resistance R'_0 from the ITTC-1957 line with form factor 1.2 at the service speed, wetted
-     surface of Denny-Mumford (1.7 L d + V/d);
+   - resistance R'_0 from the ITTC-1957 line with form factor 1.2 at the Reynolds number of a 7 m
+     model at the Froude-scaled service speed, wetted surface of Denny-Mumford (1.7 L d + V/d):
+     the derivatives come from model tests, and so does KVLCC2's R'_0 = 0.022 (its 7 m model);
+     the full-scale friction line gave a third of that (0.0066 at KVLCC2), a propeller too lightly
+     loaded to hold the speed in a turn against model-scale manoeuvring forces;
    - wake fraction w_P0 = 0.5 C_b - 0.05 (Taylor), thrust deduction t_P = 0.6 w_P0,
      rudder lift slope of Fujii, f_alpha = 6.13 A/(A + 2.25) with aspect ratio A = H_R^2/A_R;
    - KVLCC2's propeller open-water curve and hull-rudder interaction coefficients otherwise. */
 static PetscErrorCode HullKijima(const ShipParticulars *p, ShipCoefficients *c)
 {
   PetscReal L = p->L, B = p->B, d = p->d, Cb = p->Cb, k = 2 * d / L, cbl = Cb * B / L, LB = L / B;
-  PetscReal mp = 2 * p->volume / (L * L * d), S = 1.7 * L * d + p->volume / d, Re = PetscMax(p->service_speed, 1.0) * L / 1.19e-6;
+  const PetscReal Lm = 7.0; /* model length of the regressions' captive and free-running tests, m */
+  PetscReal mp = 2 * p->volume / (L * L * d), S = 1.7 * L * d + p->volume / d, Re = PetscMax(p->service_speed, 1.0) * PetscSqrtReal(Lm / L) * Lm / 1.19e-6;
   PetscReal CF = 0.075 / PetscSqr(PetscLog10Real(Re) - 2), Asp = p->HR * p->HR / p->AR;
 
   PetscFunctionBegin;
@@ -127,7 +140,7 @@ static PetscErrorCode HullKijima(const ShipParticulars *p, ShipCoefficients *c)
   c->Xrr   = -0.085 * cbl + 0.008 - (p->xG / L) * c->my;
   c->Xvvvv = -6.68 * cbl + 1.1;
   c->Yv    = -(0.5 * PETSC_PI * k + 1.4 * cbl);
-  c->Yr    = 0.25 * PETSC_PI * k;
+  c->Yr    = c->mx + 0.5 * cbl;
   c->Yvvv  = -0.185 * LB + 0.48;
   c->Yvvr  = -0.75;
   c->Yvrr  = -(0.26 * (1 - Cb) * LB + 0.11);
@@ -136,7 +149,7 @@ static PetscErrorCode HullKijima(const ShipParticulars *p, ShipCoefficients *c)
   c->Nr    = -(0.54 * k - k * k);
   c->Nvvv  = -(0.66 - 0.69 * Cb);
   c->Nvvr  = 1.55 * cbl - 0.76;
-  c->Nvrr  = -0.075 * (1 - Cb) * LB - 0.098;
+  c->Nvrr  = 0.5 * Cb * d / B - 0.05;
   c->Nrrr  = 0.25 * cbl - 0.056;
   c->wP0   = 0.5 * Cb - 0.05;
   c->tP    = 0.6 * c->wP0;

@@ -343,6 +343,44 @@ static PetscErrorCode TestAutomaticStep(void)
   PetscFunctionReturn(0);
 }
 
+/* The regression hull set turns like a ship: on KVLCC2's particulars and on the LOA family,
+   35 deg turning at the service speed ends in a steady turn with r' = r L / U between 0.3 and
+   1 (a turning diameter of 2 to 7 L) and a speed loss below 75 % (KVLCC2's own set: 62 %).
+   With the Yoshimura & Masumoto N'_vrr and the full-scale R'_0 it ran at r' 1.1-3.0 (a circle
+   smaller than the ship at LOA 50 m) with 80-85 % speed loss. */
+static PetscErrorCode TestKijima(void)
+{
+  PetscFunctionBegin;
+  for (int s = 0; s < 5; s++) {
+    const PetscReal     loa[5] = {0, 50, 100, 150, 200};
+    Ship                ship;
+    ShipManoeuvreSpec   spec;
+    ShipManoeuvreResult r;
+    ShipParticulars     p;
+    ShipCoefficients    c;
+    PetscReal           rp;
+    PetscCall(ShipCreate(PETSC_COMM_WORLD, &ship));
+    if (s) PetscCall(ShipSetLOA(ship, loa[s]));
+    PetscCall(ShipSetHullType(ship, "kijima"));
+    PetscCall(ShipSetUp(ship));
+    PetscCall(ShipGetParticulars(ship, &p));
+    PetscCall(ShipGetCoefficients(ship, &c));
+    /* Kijima's coupling sign, as KVLCC2's captive tests (+0.055) */
+    EXPECT(c.Nvrr > 0 && c.Yr > c.mx, "kijima set: N'_vrr %g, Y'_r %g", (double)c.Nvrr, (double)c.Yr);
+    PetscCall(ShipManoeuvreSpecDefault(&spec));
+    spec.speed = p.service_speed;
+    PetscCall(ShipManoeuvreRun(ship, &spec, &r));
+    rp = r.steady_yaw_rate * p.L / r.steady_speed;
+    EXPECT(rp > 0.3 && rp < 1.0, "kijima set, %s: steady r' %.3f outside (0.3, 1)", s ? "LOA family" : "KVLCC2", (double)rp);
+    EXPECT(r.speed_loss > 0.2 && r.speed_loss < 0.75, "kijima set, LOA %g m: speed loss %.3f outside (0.2, 0.75)", (double)p.loa, (double)r.speed_loss);
+    EXPECT(r.imo_advance && r.imo_tactical, "kijima set, LOA %g m: advance %.2f L, tactical %.2f L fail IMO", (double)p.loa, (double)(r.advance / p.L), (double)(r.tactical_diameter / p.L));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "kijima set, LOA %5.1f m: R'0 %.4f, n %.3f rps, advance %.2f L, tactical %.2f L, steady r' %.3f, speed loss %.3f\n", (double)p.loa, (double)c.R0, (double)r.n, (double)(r.advance / p.L), (double)(r.tactical_diameter / p.L), (double)rp, (double)r.speed_loss));
+    PetscCall(ShipManoeuvreResultReset(&r));
+    PetscCall(ShipDestroy(&ship));
+  }
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode Run(void)
 {
   PetscFunctionBegin;
@@ -350,6 +388,7 @@ static PetscErrorCode Run(void)
   PetscCall(TestMirror());
   PetscCall(TestKVLCC2());
   PetscCall(TestAutomaticStep());
+  PetscCall(TestKijima());
   PetscCall(TestUniformCurrent());
   PetscCall(TestPitfalls());
   PetscCall(TestDeterminism());
