@@ -291,11 +291,11 @@ static PetscErrorCode TurningGain(Ship ship, PetscReal *Kp)
    reduce the residual by half; a re-plan from a warm start then costs 2 simulations instead
    of 5 or more. */
 static PetscErrorCode ProgramSolve(Ship ship, PetscReal n, const ShipState *st, const PetscReal current[2], PetscReal dRx, PetscReal dRy, PetscReal dphi,
-                                   PetscReal g[3], PetscReal Jio[9], PetscBool *jvalid, PetscBool *converged, PetscInt *its, PetscReal *residual)
+                                   PetscReal dt, PetscReal g[3], PetscReal Jio[9], PetscBool *jvalid, PetscBool *converged, PetscInt *its, PetscReal *residual)
 {
   BogazCurrent    cur;
   const PetscReal L = ship->model.p.L, gmax = ship->model.p.rudder_max, tol = 1e-2;
-  PetscReal       F[3], Fn, U, Tmin, Tmax, Kp, J[3][3], dt;
+  PetscReal       F[3], Fn, U, Tmin, Tmax, Kp, J[3][3];
   PetscInt        it = 0, maxit = 20;
   PetscBool       damped = PETSC_FALSE, have = (Jio && jvalid && *jvalid) ? PETSC_TRUE : PETSC_FALSE, fresh = PETSC_FALSE;
 
@@ -303,9 +303,6 @@ static PetscErrorCode ProgramSolve(Ship ship, PetscReal n, const ShipState *st, 
   PetscCheck(ship->setup, ship->comm, PETSC_ERR_ORDER, "call ShipSetUp() first");
   PetscCall(BogazCurrentCreateUniform(PETSC_COMM_SELF, current[0], current[1], &cur));
   U = PetscMax(PetscSqrtReal(st->u * st->u + st->v * st->v), 0.5); /* speed over ground */
-  /* the look-ahead simulations run RK4 at the ship's own step, also with the adaptive
-     integrator, so that sailing the program reproduces what Newton solved for */
-  dt = ship->dt_used;
   if (have)
     for (int i = 0; i < 9; i++) J[i / 3][i % 3] = Jio[i];
   /* the program must reach the destination about as fast as the ship sails: no loops */
@@ -416,7 +413,9 @@ PetscErrorCode ShipRudderProgramSolve(Ship ship, PetscReal n, const ShipState *s
                                       PetscReal dphi, PetscReal g[3], PetscBool *converged, PetscInt *its, PetscReal *residual)
 {
   PetscFunctionBegin;
-  PetscCall(ProgramSolve(ship, n, st, current, dRx, dRy, dphi, g, NULL, NULL, converged, its, residual));
+  /* the look-ahead simulations run RK4 at the ship's own step, also with the adaptive
+     integrator, so that sailing the program reproduces what Newton solved for */
+  PetscCall(ProgramSolve(ship, n, st, current, dRx, dRy, dphi, ship->dt_used, g, NULL, NULL, converged, its, residual));
   PetscFunctionReturn(0);
 }
 
@@ -596,7 +595,10 @@ static PetscErrorCode StudySolve(ShipAutopilot ap, StudyData *D, PetscReal n, co
   PetscFunctionBegin;
   Uw    = PetscMax(PetscSqrtReal(PetscSqr(st->u - cp[0] * sp - cp[1] * cq) + PetscSqr(st->v - cp[0] * cq + cp[1] * sp)), 0.5);
   *dphi = ShipWrapAngle(CrabbedHeading(D->hdest, cp, Uw) - st->psi);
-  PetscCall(ProgramSolve(ship, n, st, cp, dRx, dRy, *dphi, g, D->J, &D->jvalid, conv, &its, res));
+  /* a program that is re-planned within seconds is simulated at twice the ship's step (at most
+     4 s, 0.2 L/U): RK4 there moves a 35 deg turn's indices by 0.1 %, 1 m in 800 m, well inside
+     the 1 % of L to which Newton meets the constraints */
+  PetscCall(ProgramSolve(ship, n, st, cp, dRx, dRy, *dphi, D->replan > 0 ? PetscMin(4.0, 2 * ship->dt_used) : ship->dt_used, g, D->J, &D->jvalid, conv, &its, res));
   if (its < 0) {
     ap->stats.newton_damped++;
     its = -its;
