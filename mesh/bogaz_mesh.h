@@ -114,6 +114,12 @@ PetscErrorCode BogazMeshParamsDefault(BogazMeshParams *p);
    Boundary edges inherit the tag of the input edge they lie on. Triangles are counter-
    clockwise; boundary edges run with the water on their left. Collective (every rank builds
    the same mesh). Errors from CGAL come back with CGAL's message. */
+/* Memory the mesher and the mesh take per node, bytes (measured: 450 MB peak for 961k nodes). */
+#define BOGAZ_MESH_BYTES_PER_NODE 600.0
+/* Refuse up front a resolution (finest element size, m) whose mesh of the polygon could need more
+   than max_nodes nodes or more memory than is available (BogazToolCheckMemory); the count bound
+   (the finest size everywhere) is returned in nodes if not NULL. Not collective. */
+PetscErrorCode BogazMeshCheckResolution(const BogazPolygon *water, PetscReal res, PetscInt max_nodes, PetscReal *nodes);
 PetscErrorCode BogazMeshCreateFromPolygon(MPI_Comm comm, const BogazPolygon *poly, const BogazMeshParams *params,
                                           BogazMesh *mesh);
 /* Build a mesh from given arrays (copied); used by readers and tests. Validates like the reader. */
@@ -203,10 +209,16 @@ PetscErrorCode BogazH5WriteAttrInt(hid_t obj, const char name[], long long value
 PetscErrorCode BogazH5WriteAttrStrings(hid_t obj, const char name[], PetscInt n, const char *const values[]);
 
 /* Atomic file creation: create "<path>.tmp-<pid>" for writing (HDF5), and later commit it by
-   rename or discard it. */
+   rename or discard it. The temporary is registered for removal on a signal (see
+   BogazTempRegister) until it is committed or discarded. */
 PetscErrorCode BogazH5CreateTemp(const char path[], char tmp[], size_t tmplen, hid_t *file);
 PetscErrorCode BogazH5Commit(hid_t *file, const char tmp[], const char path[]);
 PetscErrorCode BogazH5Discard(hid_t *file, const char tmp[]);
+/* The same for a text file (XDMF, JSON, CSV, GeoJSON): Commit checks every write, closes and
+   renames; Discard closes and removes. Both clear *fp. */
+PetscErrorCode BogazFileCreateTemp(const char path[], char tmp[], size_t tmplen, FILE **fp);
+PetscErrorCode BogazFileCommit(FILE **fp, const char tmp[], const char path[]);
+PetscErrorCode BogazFileDiscard(FILE **fp, const char tmp[]);
 
 /* ------------------------------------------------------------------------------------- */
 /* Point location                                                                         */
@@ -244,6 +256,24 @@ int BogazToolSplitArgs(int argc, char **argv, const struct option *longopts, int
 PetscErrorCode BogazToolInitialize(const char tool[]);
 /* PetscFinalize and the process exit status for an error code (0, or 1..125). */
 int BogazToolFinalize(PetscErrorCode ierr);
+/* Interrupt safety. BogazToolInitialize installs handlers of SIGINT, SIGTERM and SIGHUP: a signal
+   unlinks every registered temporary file and ends the process with status 128 + the signal's
+   number, so an interrupted tool leaves its completed outputs and no partial file (outputs are
+   written to a temporary and renamed). BogazH5CreateTemp and BogazFileCreateTemp register their
+   temporaries, their Commit and Discard unregister them. Between BogazToolHoldSignals and
+   BogazToolReleaseSignals (nestable; used where several files must change together) the first
+   signal waits for the release; a second one acts at once. Not collective. */
+PetscErrorCode BogazTempRegister(const char path[]);
+void           BogazTempUnregister(const char path[]);
+void           BogazToolHoldSignals(void);
+void           BogazToolReleaseSignals(void);
+/* Memory the machine has available now, bytes: MemAvailable of /proc/meminfo, else free pages by
+   sysconf; -1 if neither is known. */
+PetscErrorCode BogazToolMemoryAvailable(double *bytes);
+/* Refuse up front (PETSC_ERR_MEM, a message with both figures in GiB) a request whose estimated
+   memory, bytes, exceeds what is available; what names the request ("meshing at 1.0 m", ...).
+   Not collective: every rank calls it with the same estimate. */
+PetscErrorCode BogazToolCheckMemory(double bytes, const char what[]);
 /* The main() of every bogaz tool: split the arguments, initialise PETSc with the help line,
    install the error handler, call run(argc, argv) on the tool's own arguments, finalise, and
    return the exit status. */

@@ -407,6 +407,22 @@ PetscErrorCode BogazMeshCreateFromArrays(MPI_Comm comm, PetscInt nv, const Petsc
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode BogazMeshCheckResolution(const BogazPolygon *water, PetscReal res, PetscInt max_nodes, PetscReal *nodes)
+{
+  /* a mesh at the finest size everywhere bounds the count: equilateral triangles of side res,
+     (sqrt(3)/4) res^2 each, and half as many nodes as triangles */
+  PetscReal area = BogazPolygonArea(water), est = area / (0.433 * res * res) / 2;
+  char      what[256];
+
+  PetscFunctionBegin;
+  PetscCheck(res > 0 && isfinite(est), PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "resolution %.10g m over %.1f km^2 cannot be meshed", (double)res, (double)area / 1e6);
+  PetscCheck(est <= max_nodes, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "resolution %.1f m over %.1f km^2 could need up to %.0f nodes (about %.1f GiB to mesh), above the limit of %" PetscInt_FMT " nodes (--max-nodes)", (double)res, (double)area / 1e6, (double)est, (double)est * BOGAZ_MESH_BYTES_PER_NODE / 1073741824.0, max_nodes);
+  PetscCall(PetscSNPrintf(what, sizeof(what), "meshing %.1f km^2 at %.1f m (up to %.0f nodes)", (double)area / 1e6, (double)res, (double)est));
+  PetscCall(BogazToolCheckMemory(est * BOGAZ_MESH_BYTES_PER_NODE, what));
+  if (nodes) *nodes = est;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode BogazMeshCreateFromPolygon(MPI_Comm comm, const BogazPolygon *poly, const BogazMeshParams *params, BogazMesh *mesh)
 {
   BogazBridgeMesh out;

@@ -302,6 +302,8 @@ PetscErrorCode BogazH5CreateTemp(const char path[], char tmp[], size_t len, hid_
 {
   PetscFunctionBegin;
   PetscCall(PetscSNPrintf(tmp, len, "%s.tmp-%d", path, (int)getpid()));
+  /* registered before it exists: a signal at any later point removes it */
+  PetscCall(BogazTempRegister(tmp));
   {
     /* the message below names the problem; HDF5's own error stack would only repeat it */
     H5E_auto2_t func;
@@ -317,26 +319,41 @@ PetscErrorCode BogazH5CreateTemp(const char path[], char tmp[], size_t len, hid_
     H5Pclose(fapl);
     H5Eset_auto2(H5E_DEFAULT, func, data);
   }
+  if (*file < 0) BogazTempUnregister(tmp);
   PetscCheck(*file >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot create %s: is the folder writable?", tmp);
+  PetscFunctionReturn(0);
+}
+
+/* Rename a finished temporary over its destination; on failure remove it. Unregistered only after
+   the rename, so a signal at any point removes it or finds it already renamed. */
+static PetscErrorCode CommitTemp(int closed_ok, const char tmp[], const char path[])
+{
+  PetscFunctionBegin;
+  if (!closed_ok) {
+    unlink(tmp);
+    BogazTempUnregister(tmp);
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot write %s (disk full?); %s was not replaced", tmp, path);
+  }
+  if (rename(tmp, path) != 0) {
+    int e = errno;
+    unlink(tmp);
+    BogazTempUnregister(tmp);
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename %s to %s: %s", tmp, path, strerror(e));
+  }
+  BogazTempUnregister(tmp);
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode BogazH5Commit(hid_t *file, const char tmp[], const char path[])
 {
+  int ok = 1;
+
   PetscFunctionBegin;
   if (*file >= 0) {
-    herr_t st = H5Fclose(*file);
-    *file     = -1;
-    if (st < 0) {
-      unlink(tmp);
-      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot close %s (disk full?)", tmp);
-    }
+    ok    = H5Fclose(*file) >= 0;
+    *file = -1;
   }
-  if (rename(tmp, path) != 0) {
-    int e = errno;
-    unlink(tmp);
-    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename %s to %s: %s", tmp, path, strerror(e));
-  }
+  PetscCall(CommitTemp(ok, tmp, path));
   PetscFunctionReturn(0);
 }
 
@@ -346,6 +363,45 @@ PetscErrorCode BogazH5Discard(hid_t *file, const char tmp[])
   if (*file >= 0) H5Fclose(*file);
   *file = -1;
   unlink(tmp);
+  BogazTempUnregister(tmp);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazFileCreateTemp(const char path[], char tmp[], size_t len, FILE **fp)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscSNPrintf(tmp, len, "%s.tmp-%d", path, (int)getpid()));
+  PetscCall(BogazTempRegister(tmp));
+  *fp = fopen(tmp, "w");
+  if (!*fp) {
+    int e = errno;
+    BogazTempUnregister(tmp);
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot create %s: %s", tmp, strerror(e));
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazFileCommit(FILE **fp, const char tmp[], const char path[])
+{
+  int ok = 1;
+
+  PetscFunctionBegin;
+  if (*fp) {
+    ok = !ferror(*fp);
+    ok &= fclose(*fp) == 0;
+    *fp = NULL;
+  }
+  PetscCall(CommitTemp(ok, tmp, path));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazFileDiscard(FILE **fp, const char tmp[])
+{
+  PetscFunctionBegin;
+  if (*fp) fclose(*fp);
+  *fp = NULL;
+  unlink(tmp);
+  BogazTempUnregister(tmp);
   PetscFunctionReturn(0);
 }
 
@@ -381,10 +437,14 @@ PetscErrorCode BogazMeshSave(BogazMesh m, const char path[])
       PetscCall(BogazH5Discard(&file, tmp));
       SETERRQ(PETSC_COMM_SELF, ierr, "writing %s failed; nothing was replaced", path);
     }
-    PetscCall(BogazH5Commit(&file, tmp, path));
-    PetscCall(XdmfPathFor(path, xdmf, sizeof(xdmf)));
+    /* the mesh and its XDMF change together: a signal in between waits for both */
+    BogazToolHoldSignals();
+    ierr = BogazH5Commit(&file, tmp, path);
+    if (!ierr) ierr = XdmfPathFor(path, xdmf, sizeof(xdmf));
     base = strrchr(path, '/');
-    PetscCall(BogazMeshWriteXDMF(m, xdmf, base ? base + 1 : path, 0, NULL, NULL, NULL));
+    if (!ierr) ierr = BogazMeshWriteXDMF(m, xdmf, base ? base + 1 : path, 0, NULL, NULL, NULL);
+    BogazToolReleaseSignals();
+    PetscCall(ierr);
   }
   PetscCallMPI(MPI_Barrier(m->comm));
   PetscFunctionReturn(0);
@@ -464,9 +524,7 @@ PetscErrorCode BogazMeshWriteXDMF(BogazMesh m, const char xdmf_path[], const cha
   int   ok = 1, ip = sizeof(PetscInt);
 
   PetscFunctionBegin;
-  PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp-%d", xdmf_path, (int)getpid()));
-  fp = fopen(tmp, "w");
-  PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot create %s: %s", tmp, strerror(errno));
+  PetscCall(BogazFileCreateTemp(xdmf_path, tmp, sizeof(tmp), &fp));
   ok &= fprintf(fp, "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n  <Grid Name=\"mesh\" GridType=\"Uniform\">\n") > 0;
   ok &= fprintf(fp, "   <Topology TopologyType=\"Triangle\" NumberOfElements=\"%" PetscInt_FMT "\">\n    <DataItem Dimensions=\"%" PetscInt_FMT " 3\" NumberType=\"Int\" Precision=\"%d\" Format=\"HDF\">%s:/mesh/triangles</DataItem>\n   </Topology>\n", m->nt, m->nt, ip, h5name) > 0;
   ok &= fprintf(fp, "   <Geometry GeometryType=\"XY\">\n    <DataItem Dimensions=\"%" PetscInt_FMT " 2\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:/mesh/nodes</DataItem>\n   </Geometry>\n", m->nv, h5name) > 0;
@@ -479,15 +537,10 @@ PetscErrorCode BogazMeshWriteXDMF(BogazMesh m, const char xdmf_path[], const cha
                   field_loc[f] == BOGAZ_FIELD_NODE ? "Node" : "Cell", n, h5name, field_path[f]) > 0;
   }
   ok &= fprintf(fp, "  </Grid>\n </Domain>\n</Xdmf>\n") > 0;
-  ok &= fclose(fp) == 0;
   if (!ok) {
-    unlink(tmp);
+    PetscCall(BogazFileDiscard(&fp, tmp));
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot write %s (disk full?)", xdmf_path);
   }
-  if (rename(tmp, xdmf_path) != 0) {
-    int e = errno;
-    unlink(tmp);
-    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename %s to %s: %s", tmp, xdmf_path, strerror(e));
-  }
+  PetscCall(BogazFileCommit(&fp, tmp, xdmf_path));
   PetscFunctionReturn(0);
 }

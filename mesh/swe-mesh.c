@@ -128,11 +128,8 @@ static PetscErrorCode Run(int argc, char **argv)
   PetscCall(BogazGeometryLoad(PETSC_COMM_WORLD, geometry, &geom));
   PetscCall(BogazGeometryGetWater(geom, &water));
   area = BogazPolygonArea(water);
-  {
-    /* refuse up front what would not fit: a mesh at the finest size everywhere bounds the count */
-    double est = area / (0.433 * res * res) / 2;
-    PetscCheck(est <= maxnodes, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "resolution %.1f m over %.1f km^2 could need up to %.3g nodes (about %.1f GiB to mesh), above --max-nodes %" PetscInt_FMT, (double)res, area / 1e6, est, est * 600 / (1 << 30), maxnodes);
-  }
+  /* refuse up front what would not fit: too many nodes, or more memory than the machine has */
+  PetscCall(BogazMeshCheckResolution(water, res, maxnodes, NULL));
   params.max_vertices = maxnodes;
   PetscCall(BogazStraitSizeSetUp(geom, res, maxsize, &ss));
   params.size_fn  = BogazStraitSizeFn;

@@ -1,15 +1,157 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Command-line support shared by the bogaz tools: argument split, error reporting, strict number parsing. */
+/* Command-line support shared by the bogaz tools: argument split, error reporting, strict number parsing,
+   interrupt safety (temporary files removed on SIGINT/SIGTERM/SIGHUP) and the memory check. */
 #include "bogaz_mesh.h"
 
 #include <errno.h>
 #include <getopt.h>
 #include <math.h>
+#include <signal.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 static char tool_name[64] = "bogaz";
+
+/* ------------------------------------------------------------ interrupt safety */
+
+/* Temporary files being written (an output's "<path>.tmp-<pid>"). A slot is filled, then marked
+   used; the signal handler reads only used slots, so it never sees a half-copied path. */
+#define MAX_TEMP 32
+static struct {
+  volatile sig_atomic_t used;
+  char                  path[PETSC_MAX_PATH_LEN];
+} temp_files[MAX_TEMP];
+static volatile sig_atomic_t hold_depth, pending_signal;
+
+PetscErrorCode BogazTempRegister(const char path[])
+{
+  PetscFunctionBegin;
+  PetscCheck(path && path[0] && strlen(path) < PETSC_MAX_PATH_LEN, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "temporary file name is empty or too long");
+  for (int k = 0; k < MAX_TEMP; k++) {
+    if (temp_files[k].used) continue;
+    memcpy(temp_files[k].path, path, strlen(path) + 1);
+    atomic_signal_fence(memory_order_seq_cst); /* the path is complete before the slot is used */
+    temp_files[k].used = 1;
+    PetscFunctionReturn(0);
+  }
+  SETERRQ(PETSC_COMM_SELF, PETSC_ERR_MEM, "more than %d temporary files open at once", MAX_TEMP);
+}
+
+void BogazTempUnregister(const char path[])
+{
+  for (int k = 0; k < MAX_TEMP; k++)
+    if (temp_files[k].used && !strcmp(temp_files[k].path, path)) {
+      temp_files[k].used = 0;
+      atomic_signal_fence(memory_order_seq_cst);
+      return;
+    }
+}
+
+/* Unlink every registered temporary; returns how many existed. Async-signal-safe. */
+static int RemoveTemps(void)
+{
+  int removed = 0;
+  for (int k = 0; k < MAX_TEMP; k++)
+    if (temp_files[k].used) {
+      if (unlink(temp_files[k].path) == 0) removed++;
+      temp_files[k].used = 0;
+    }
+  return removed;
+}
+
+/* Async-signal-safe: unlink, write and _exit only. */
+static void Abandon(int sig)
+{
+  static const char *names[] = {[SIGINT] = "SIGINT", [SIGTERM] = "SIGTERM", [SIGHUP] = "SIGHUP"};
+  char                msg[256];
+  size_t              n = 0;
+  int                 removed = 0;
+
+  removed = RemoveTemps();
+#define PUT(str) \
+  for (const char *c_ = (str); *c_ && n < sizeof(msg) - 2; c_++) msg[n++] = *c_
+  PUT(tool_name);
+  PUT(": interrupted by ");
+  PUT(sig > 0 && sig < (int)(sizeof(names) / sizeof(names[0])) && names[sig] ? names[sig] : "a signal");
+  PUT(removed ? "; unfinished output removed, completed output kept\n" : "; completed output kept\n");
+#undef PUT
+  if (write(STDERR_FILENO, msg, n) < 0) n = 0;
+  _exit(128 + sig);
+}
+
+static void OnSignal(int sig)
+{
+  /* inside a held section the first signal waits for its end; a second one acts at once */
+  if (hold_depth > 0 && !pending_signal) {
+    pending_signal = sig;
+    return;
+  }
+  Abandon(sig);
+}
+
+void BogazToolHoldSignals(void) { hold_depth = hold_depth + 1; }
+
+void BogazToolReleaseSignals(void)
+{
+  if (hold_depth > 0) hold_depth = hold_depth - 1;
+  if (hold_depth == 0 && pending_signal) Abandon(pending_signal);
+}
+
+static PetscErrorCode InstallSignalHandlers(void)
+{
+  const int        sigs[3] = {SIGINT, SIGTERM, SIGHUP};
+  struct sigaction sa;
+
+  PetscFunctionBegin;
+  memset(&sa, 0, sizeof(sa));
+  sa.sa_handler = OnSignal;
+  sigemptyset(&sa.sa_mask);
+  for (int k = 0; k < 3; k++) sigaddset(&sa.sa_mask, sigs[k]); /* one handler at a time */
+  for (int k = 0; k < 3; k++) PetscCheck(sigaction(sigs[k], &sa, NULL) == 0, PETSC_COMM_SELF, PETSC_ERR_SYS, "cannot install the handler of signal %d: %s", sigs[k], strerror(errno));
+  PetscFunctionReturn(0);
+}
+
+/* ------------------------------------------------------------ memory */
+
+PetscErrorCode BogazToolMemoryAvailable(double *bytes)
+{
+  FILE *fp = fopen("/proc/meminfo", "r");
+  char  line[256];
+
+  PetscFunctionBegin;
+  *bytes = -1;
+  if (fp) {
+    while (fgets(line, sizeof(line), fp)) {
+      double kb;
+      if (sscanf(line, "MemAvailable: %lf kB", &kb) == 1) {
+        *bytes = kb * 1024.0;
+        break;
+      }
+    }
+    fclose(fp);
+  }
+  if (*bytes < 0) {
+    /* no /proc (or an old kernel without MemAvailable): free physical pages */
+    long pages = sysconf(_SC_AVPHYS_PAGES), size = sysconf(_SC_PAGESIZE);
+    if (pages > 0 && size > 0) *bytes = (double)pages * (double)size;
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazToolCheckMemory(double bytes, const char what[])
+{
+  double avail;
+
+  PetscFunctionBegin;
+  PetscCall(BogazToolMemoryAvailable(&avail));
+  PetscCall(PetscInfo(NULL, "%s: about %.3f GiB needed, %.3f GiB available\n", what, bytes / 1073741824.0, avail / 1073741824.0));
+  PetscCheck(isfinite(bytes) && bytes >= 0, PETSC_COMM_SELF, PETSC_ERR_MEM, "%s: the memory it needs cannot be estimated (too large to count)", what);
+  PetscCheck(avail < 0 || bytes <= avail, PETSC_COMM_SELF, PETSC_ERR_MEM, "%s would need about %.1f GiB of memory, but %.1f GiB are available (MemAvailable); refused before starting", what, bytes / 1073741824.0, avail / 1073741824.0);
+  PetscFunctionReturn(0);
+}
 
 static const struct option *FindLong(const struct option *opts, const char *arg)
 {
@@ -80,12 +222,16 @@ PetscErrorCode BogazToolInitialize(const char tool[])
   PetscCall(PetscStrncpy(tool_name, tool, sizeof(tool_name)));
   PetscCall(PetscOptionsGetBool(NULL, NULL, "-bogaz_traceback", &tb, NULL));
   if (!tb) PetscCall(PetscPushErrorHandler(ToolErrorHandler, NULL));
+  PetscCall(InstallSignalHandlers());
   PetscFunctionReturn(0);
 }
 
 int BogazToolFinalize(PetscErrorCode ierr)
 {
   PetscErrorCode fin = PetscFinalize();
+  /* a temporary still registered belongs to an output that failed on the way: remove it */
+  RemoveTemps();
+  if (pending_signal) Abandon(pending_signal);
   if (ierr) return ierr > 0 && ierr < 126 ? (int)ierr : 1;
   return fin ? 1 : 0;
 }

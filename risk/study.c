@@ -316,7 +316,8 @@ PetscErrorCode RiskStudySetFromOptions(RiskStudy S)
   PetscInt  bins[4] = {S->nloa, S->nx, S->neps, S->ntau}, nb = 4;
 
   PetscFunctionBegin;
-  PetscOptionsBegin(S->comm, "risk_", "Risk study", "RiskStudy");
+  /* the option names carry their -risk_ prefix themselves (a prefix here would make them -risk_risk_*) */
+  PetscOptionsBegin(S->comm, NULL, "Risk study", "RiskStudy");
   PetscCall(PetscOptionsString("-risk_method", "discrete, montecarlo or lhs", "RiskStudySetMethod", RiskMethodName(S->method), name, sizeof(name), &set));
   if (set) PetscCall(RiskMethodFromName(name, &S->method));
   PetscCall(PetscOptionsString("-risk_shape", "shape function: constant, linear or gaussian", "RiskStudySetShape", RiskShapeName(S->shape), name, sizeof(name), &set));
@@ -1059,6 +1060,45 @@ static PetscErrorCode RunSampled(RiskStudy S)
 
 /* ------------------------------------------------------------ running and results */
 
+/* The memory a study takes, counted from what RunDiscrete and RunSampled allocate (a density
+   holds three arrays of one value per cell), checked against what the machine has before any of
+   it is allocated. */
+static PetscErrorCode CheckMemory(RiskStudy S)
+{
+  const PetscReal dbytes = 3 * sizeof(PetscReal);
+  PetscReal       cell = S->method == RISK_METHOD_DISCRETE ? S->cell : PetscMax(S->cell, 4.0), cells = 0, cmax = 0, smax = 0, rec = 0, bytes, runs;
+  PetscInt        lmax = 0;
+  char            what[256];
+
+  PetscFunctionBegin;
+  for (PetscInt r = 0; r < S->nregion; r++) {
+    PetscReal c = 0;
+    for (PetscInt k = 0; k < S->region[r].ncheck; k++) c += ceil(S->region[r].check[k].length / cell);
+    cells += c;
+    cmax = PetscMax(cmax, c);
+    lmax = PetscMax(lmax, S->region[r].ncheck + 1);
+    rec += RECLEN(S->region[r].ncheck + 1);
+  }
+  for (PetscInt r = 0; r <= S->nregion; r++) smax = PetscMax(smax, ceil(S->station[r].length / cell));
+  if (S->method == RISK_METHOD_DISCRETE) {
+    PetscReal nrun = (PetscReal)S->nx * S->neps * S->ntau;
+    /* densities of every region, direction, class and checkline; entry and exit densities on the
+       stations; the run records of one region and class */
+    bytes = 2 * S->nloa * cells * dbytes + 2 * smax * dbytes + nrun * RECLEN(lmax) * sizeof(PetscReal);
+    runs  = 2 * S->nloa * S->nregion * nrun;
+    PetscCall(PetscSNPrintf(what, sizeof(what), "the discrete study with bins %" PetscInt_FMT ",%" PetscInt_FMT ",%" PetscInt_FMT ",%" PetscInt_FMT " and %.10g m cells (%.0f density cells, up to %.0f ship runs)", S->nloa, S->nx, S->neps, S->ntau, (double)S->cell, (double)(2 * S->nloa * cells), (double)runs));
+  } else {
+    /* the batches' densities and their sums for one region; Latin hypercube permutations; the
+       records of one chunk of 1000 samples */
+    bytes = NBATCH * 2 * S->nloa * cells * dbytes + 2 * S->nloa * cmax * dbytes + 1000 * (rec + 1) * sizeof(PetscReal);
+    if (S->method == RISK_METHOD_LHS) bytes += (2.0 + 2 * S->nregion) * S->nsamples * sizeof(PetscInt);
+    runs = 2.0 * S->nsamples * S->nregion;
+    PetscCall(PetscSNPrintf(what, sizeof(what), "the %s study with %" PetscInt_FMT " samples per direction, %" PetscInt_FMT " LOA classes and %.10g m cells (up to %.0f ship runs)", RiskMethodName(S->method), S->nsamples, S->nloa, (double)cell, (double)runs));
+  }
+  PetscCall(BogazToolCheckMemory(bytes, what));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode RiskStudyRun(RiskStudy S)
 {
   PetscFunctionBegin;
@@ -1066,6 +1106,7 @@ PetscErrorCode RiskStudyRun(RiskStudy S)
   PetscCheck(S->nregion > 0, S->comm, PETSC_ERR_ARG_WRONGSTATE, "the study has no regions");
   PetscCheck(S->run && S->hull, S->comm, PETSC_ERR_ARG_WRONGSTATE, "the study has no navigation runner");
   PetscCall(SetUpClasses(S));
+  PetscCall(CheckMemory(S));
   PetscCall(PetscMemzero(S->balance, sizeof(S->balance)));
   S->runs = 0;
   if (S->method == RISK_METHOD_DISCRETE) {

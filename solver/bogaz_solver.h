@@ -87,6 +87,9 @@ PetscErrorCode SweSolverSetFields(SweSolver s, const PetscReal u[], const PetscR
 /* Global state vector (borrowed) and the number of unknowns. */
 PetscErrorCode SweSolverGetState(SweSolver s, Vec *U);
 PetscErrorCode SweSolverGetSizes(SweSolver s, PetscInt *ndof, PetscInt *nnz);
+/* Peak memory (bytes, all ranks together) of solving on a mesh of nv nodes and ne edges, keeping
+   nlevels transient output levels (0 for steady scenarios): a fit to measured runs. Not collective. */
+PetscErrorCode SweSolverEstimateMemory(PetscReal nv, PetscReal ne, PetscReal nlevels, PetscReal *bytes);
 
 /* Volume flux (m^3/s) across a line cutting the domain between the open ends, positive from the
    open-north side to the open-south side. Residual-consistent: the integral of grad(chi).(H u) with
@@ -119,9 +122,12 @@ typedef struct {
   PetscReal  output_every; /* output interval, s */
 } SweEvent;
 
-/* Read an event file; errors name the file, the line and the problem. Collective (every rank reads). */
+/* Read an event file; errors name the file, the line and the problem (FORMAT.md lists the ranges,
+   at most 1e6 time steps). Collective (every rank reads). */
 PetscErrorCode SweEventLoad(MPI_Comm comm, const char path[], SweEvent **ev);
 PetscErrorCode SweEventDestroy(SweEvent **ev);
+/* Upper bound on the number of output levels a transient run of the event writes. */
+PetscInt SweEventOutputCount(const SweEvent *ev);
 /* Forcing at time t (linear interpolation, constant outside the rows). */
 void SweEventEvaluate(const SweEvent *ev, PetscReal t, PetscReal *deta, PetscReal *wind, PetscReal *wind_from);
 

@@ -19,46 +19,61 @@ static PetscErrorCode Number(const char *path, int line, const char *tok, PetscR
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode SweEventLoad(MPI_Comm comm, const char path[], SweEvent **event)
+/* A number of a key line within [lo, hi]. */
+static PetscErrorCode KeyNumber(const char *path, int line, const char *key, const char *tok, PetscReal lo, PetscReal hi, PetscReal *v)
 {
-  FILE     *fp;
-  char      buf[1024];
-  int       line = 0;
-  SweEvent *ev;
-  PetscInt  cap  = 0;
+  PetscFunctionBegin;
+  PetscCall(Number(path, line, tok, v));
+  PetscCheck(*v >= lo && *v <= hi, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s:%d: %s %.10g is outside [%.10g, %.10g]", path, line, key, (double)*v, (double)lo, (double)hi);
+  PetscFunctionReturn(0);
+}
+
+#define EVENT_MAX_TIME  1e9 /* s, about 32 years either side of the clock's zero */
+#define EVENT_MAX_STEPS 1000000
+
+/* Parse the open file into ev; errors name the file and line. */
+static PetscErrorCode Parse(FILE *fp, const char path[], SweEvent *ev)
+{
+  char     buf[1024];
+  int      line = 0;
+  PetscInt cap  = 0;
 
   PetscFunctionBegin;
-  (void)comm;
-  *event = NULL;
-  fp     = fopen(path, "r");
-  PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot open event file %s: %s", path, strerror(errno));
-  PetscCall(PetscNew(&ev));
-  PetscCall(PetscStrncpy(ev->name, "event", sizeof(ev->name)));
-  ev->dt           = 300;
-  ev->output_every = 1800;
   while (fgets(buf, sizeof(buf), fp)) {
-    char     *tok[8], *save = NULL, *c;
+    char     *tok[4], *save = NULL, *c;
     int       nt = 0;
     PetscReal r[4];
+    size_t    len = strlen(buf);
     line++;
+    /* a line that did not fit would be read as two */
+    PetscCheck(len + 1 < sizeof(buf) || buf[len - 1] == '\n' || feof(fp), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s:%d: line longer than %d characters", path, line, (int)sizeof(buf) - 2);
     if ((c = strchr(buf, '#'))) *c = 0;
-    for (char *t = strtok_r(buf, " \t\r\n,", &save); t && nt < 8; t = strtok_r(NULL, " \t\r\n,", &save)) tok[nt++] = t;
+    for (char *t = strtok_r(buf, " \t\r\n,", &save); t; t = strtok_r(NULL, " \t\r\n,", &save)) {
+      if (nt < 4) tok[nt] = t;
+      nt++;
+    }
     if (!nt) continue;
     if (isalpha((unsigned char)tok[0][0])) {
       PetscCheck(nt == 2, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s:%d: a key line is 'key value'", path, line);
-      if (!strcmp(tok[0], "name")) PetscCall(PetscStrncpy(ev->name, tok[1], sizeof(ev->name)));
-      else if (!strcmp(tok[0], "time_step_s")) PetscCall(Number(path, line, tok[1], &ev->dt));
-      else if (!strcmp(tok[0], "output_every_s")) PetscCall(Number(path, line, tok[1], &ev->output_every));
-      else if (!strcmp(tok[0], "eta_south_m")) PetscCall(Number(path, line, tok[1], &ev->eta_south));
-      else SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s:%d: unknown key '%s' (name, time_step_s, output_every_s, eta_south_m)", path, line, tok[0]);
+      if (!strcmp(tok[0], "name")) {
+        /* the name becomes an HDF5 group name and an XDMF attribute: keep it plain */
+        size_t n = strlen(tok[1]);
+        PetscCheck(n <= 48 && strspn(tok[1], "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.-") == n, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s:%d: event name '%.60s' must be 1 to 48 letters, digits, '_', '.' or '-'", path, line, tok[1]);
+        PetscCall(PetscStrncpy(ev->name, tok[1], sizeof(ev->name)));
+      } else if (!strcmp(tok[0], "time_step_s")) PetscCall(KeyNumber(path, line, "time_step_s", tok[1], 1e-3, 1e6, &ev->dt));
+      else if (!strcmp(tok[0], "output_every_s")) PetscCall(KeyNumber(path, line, "output_every_s", tok[1], 1e-3, 1e9, &ev->output_every));
+      else if (!strcmp(tok[0], "eta_south_m")) PetscCall(KeyNumber(path, line, "eta_south_m", tok[1], -5, 5, &ev->eta_south));
+      else SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s:%d: unknown key '%.60s' (name, time_step_s, output_every_s, eta_south_m)", path, line, tok[0]);
       continue;
     }
     PetscCheck(nt == 2 || nt == 4, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s:%d: a row is 'time_s delta_eta_m [wind_speed_ms wind_from_deg]', got %d values", path, line, nt);
     r[2] = r[3] = 0;
     for (int k = 0; k < nt; k++) PetscCall(Number(path, line, tok[k], &r[k]));
-    PetscCheck(PetscAbsReal(r[1]) <= 2, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s:%d: delta eta %g m is outside [-2, 2] m", path, line, (double)r[1]);
-    PetscCheck(r[2] >= 0 && r[2] <= 60, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s:%d: wind speed %g m/s is outside [0, 60] m/s", path, line, (double)r[2]);
-    PetscCheck(ev->n == 0 || r[0] > ev->t[ev->n - 1], PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s:%d: times must increase (%g s after %g s)", path, line, (double)r[0], ev->n ? (double)ev->t[ev->n - 1] : 0.0);
+    PetscCheck(PetscAbsReal(r[0]) <= EVENT_MAX_TIME, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s:%d: time %.10g s is outside [-1e9, 1e9] s", path, line, (double)r[0]);
+    PetscCheck(PetscAbsReal(r[1]) <= 2, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s:%d: delta eta %.10g m is outside [-2, 2] m", path, line, (double)r[1]);
+    PetscCheck(r[2] >= 0 && r[2] <= 60, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s:%d: wind speed %.10g m/s is outside [0, 60] m/s", path, line, (double)r[2]);
+    PetscCheck(PetscAbsReal(r[3]) <= 360, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s:%d: wind direction %.10g deg is outside [-360, 360] deg", path, line, (double)r[3]);
+    PetscCheck(ev->n == 0 || r[0] > ev->t[ev->n - 1], PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s:%d: times must increase (%.10g s after %.10g s)", path, line, (double)r[0], ev->n ? (double)ev->t[ev->n - 1] : 0.0);
     if (ev->n == cap) {
       PetscReal *t, *d, *w, *f;
       cap = 2 * cap + 16;
@@ -78,14 +93,51 @@ PetscErrorCode SweEventLoad(MPI_Comm comm, const char path[], SweEvent **event)
     ev->wind_from[ev->n] = r[3];
     ev->n++;
   }
+  PetscCheck(!ferror(fp), PETSC_COMM_SELF, PETSC_ERR_FILE_READ, "%s: read error after line %d", path, line);
+  PetscCheck(ev->n >= 2, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: an event needs at least 2 rows (has %" PetscInt_FMT ")", path, ev->n);
+  {
+    /* TS stops after EVENT_MAX_STEPS steps: an event that needs more would end early */
+    PetscReal steps = (ev->t[ev->n - 1] - ev->t[0]) / ev->dt;
+    PetscCheck(steps <= EVENT_MAX_STEPS, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: %.10g s to %.10g s in steps of %.10g s is %.0f steps, more than %d", path, (double)ev->t[0], (double)ev->t[ev->n - 1], (double)ev->dt, (double)steps, EVENT_MAX_STEPS);
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweEventLoad(MPI_Comm comm, const char path[], SweEvent **event)
+{
+  FILE          *fp;
+  SweEvent      *ev;
+  PetscErrorCode ierr;
+
+  PetscFunctionBegin;
+  (void)comm;
+  *event = NULL;
+  fp     = fopen(path, "r");
+  PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot open event file %s: %s", path, strerror(errno));
+  ierr = PetscNew(&ev);
+  if (ierr) {
+    fclose(fp);
+    PetscCall(ierr);
+  }
+  ierr = PetscStrncpy(ev->name, "event", sizeof(ev->name));
+  ev->dt           = 300;
+  ev->output_every = 1800;
+  if (!ierr) ierr = Parse(fp, path, ev);
   fclose(fp);
-  if (ev->n < 2 || !(ev->dt > 0) || !(ev->output_every > 0)) {
-    PetscInt n = ev->n;
+  if (ierr) {
     PetscCall(SweEventDestroy(&ev));
-    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: an event needs at least 2 rows (has %" PetscInt_FMT ") and positive time_step_s and output_every_s", path, n);
+    PetscCall(ierr);
   }
   *event = ev;
   PetscFunctionReturn(0);
+}
+
+/* Number of output levels a transient run of the event writes (at the start, then every
+   output_every seconds, at most once per time step). */
+PetscInt SweEventOutputCount(const SweEvent *ev)
+{
+  PetscReal span = ev->t[ev->n - 1] - ev->t[0], every = PetscMax(ev->output_every, ev->dt);
+  return (PetscInt)PetscMin(floor(span / every) + 2, (PetscReal)EVENT_MAX_STEPS + 1);
 }
 
 PetscErrorCode SweEventDestroy(SweEvent **ev)

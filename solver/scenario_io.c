@@ -302,12 +302,11 @@ static PetscErrorCode WriteXDMF(SweScenarioWriter w)
   n = strlen(xdmf);
   if (n > 3 && !strcmp(xdmf + n - 3, ".h5")) xdmf[n - 3] = 0;
   PetscCall(PetscStrlcat(xdmf, ".xdmf", sizeof(xdmf)));
-  PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp-%d", xdmf, (int)getpid()));
-  fp = fopen(tmp, "w");
-  PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot create %s", tmp);
+  PetscCall(BogazFileCreateTemp(xdmf, tmp, sizeof(tmp), &fp));
   ok &= fprintf(fp, "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n  <Grid Name=\"scenarios\" GridType=\"Collection\" CollectionType=\"Temporal\">\n") > 0;
   {
     hid_t f = H5Fopen(w->path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) PetscCall(BogazFileDiscard(&fp, tmp));
     PetscCheck(f >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_READ, "cannot reopen %s", w->path);
     for (PetscInt s = 0; s < w->nscen; s++) {
       char     grp[256];
@@ -348,11 +347,26 @@ static PetscErrorCode WriteXDMF(SweScenarioWriter w)
     H5Fclose(f);
   }
   ok &= fprintf(fp, "  </Grid>\n </Domain>\n</Xdmf>\n") > 0;
-  ok &= fclose(fp) == 0;
-  if (!ok || rename(tmp, xdmf) != 0) {
-    unlink(tmp);
+  if (!ok) {
+    PetscCall(BogazFileDiscard(&fp, tmp));
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot write %s", xdmf);
   }
+  PetscCall(BogazFileCommit(&fp, tmp, xdmf));
+  PetscFunctionReturn(0);
+}
+
+/* The scenario file and its XDMF change together: a signal that arrives meanwhile is acted on
+   when both are written (the completed scenarios stay readable either way). */
+static PetscErrorCode CommitWithXDMF(SweScenarioWriter w, const char name[], GroupWriter fn, void *ctx)
+{
+  PetscErrorCode ierr;
+
+  PetscFunctionBegin;
+  BogazToolHoldSignals();
+  ierr = Commit(w, name, fn, ctx);
+  if (!ierr) ierr = WriteXDMF(w);
+  BogazToolReleaseSignals();
+  PetscCall(ierr);
   PetscFunctionReturn(0);
 }
 
@@ -385,8 +399,7 @@ PetscErrorCode SweScenarioWriterAddSteady(SweScenarioWriter w, SweSolver s, cons
 
   PetscFunctionBegin;
   PetscCall(Capture(w, s, &w->last));
-  PetscCall(Commit(w, name, WriteSteady, &c));
-  PetscCall(WriteXDMF(w));
+  PetscCall(CommitWithXDMF(w, name, WriteSteady, &c));
   PetscFunctionReturn(0);
 }
 
@@ -456,8 +469,7 @@ static PetscErrorCode WriteTransient(SweScenarioWriter w, hid_t g, void *ctx)
 PetscErrorCode SweScenarioWriterEndTransient(SweScenarioWriter w, PetscReal seconds)
 {
   PetscFunctionBegin;
-  PetscCall(Commit(w, w->tname, WriteTransient, &seconds));
-  PetscCall(WriteXDMF(w));
+  PetscCall(CommitWithXDMF(w, w->tname, WriteTransient, &seconds));
   for (PetscInt k = 0; k < w->nlev; k++) PetscCall(LevelFree(&w->lev[k]));
   w->nlev = 0;
   PetscFunctionReturn(0);

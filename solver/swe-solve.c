@@ -129,6 +129,60 @@ static PetscErrorCode Continue(SweSolver s, Branch *b, PetscReal *cur, PetscReal
   PetscFunctionReturn(0);
 }
 
+/* The strait's water meshed with the size function of swe-mesh at the given resolution. */
+static PetscErrorCode MeshStrait(BogazGeometry geom, PetscReal res, BogazMesh *mesh)
+{
+  BogazMeshParams     mp;
+  BogazStraitSize     ss;
+  const BogazPolygon *water;
+
+  PetscFunctionBegin;
+  PetscCall(BogazMeshParamsDefault(&mp));
+  PetscCall(BogazStraitSizeSetUp(geom, res, 4 * res, &ss));
+  mp.size_fn  = BogazStraitSizeFn;
+  mp.size_ctx = &ss;
+  PetscCall(BogazGeometryGetWater(geom, &water));
+  PetscCall(BogazMeshCreateFromPolygon(PETSC_COMM_WORLD, water, &mp, mesh));
+  PetscFunctionReturn(0);
+}
+
+#define REF_RESOLUTION 40.0 /* m: meshed in a fraction of a second */
+
+/* Refuse up front a resolution whose mesh or solve would not fit in memory. The finest size
+   everywhere bounds the node count (twice the graded mesh's on the Bosphorus); where that bound
+   would not fit, the node and edge counts are those of a 40 m mesh scaled by (40/res)^2 (5 %
+   above the real 5 m mesh), so that a feasible request is not refused on the bound alone. */
+static PetscErrorCode CheckResolution(BogazGeometry geom, PetscReal res, PetscReal nlevels)
+{
+  const BogazPolygon *water;
+  PetscReal           bound, bytes, nv = 0, ne = 0;
+  double              avail;
+  char                what[256];
+
+  PetscFunctionBegin;
+  PetscCall(BogazGeometryGetWater(geom, &water));
+  PetscCall(BogazMeshCheckResolution(water, res, 20000000, &bound));
+  PetscCall(SweSolverEstimateMemory(bound, 3 * bound, nlevels, &bytes));
+  PetscCall(BogazToolMemoryAvailable(&avail));
+  if (avail >= 0 && bytes > avail && res < REF_RESOLUTION) {
+    BogazMesh ref;
+    PetscInt  nv0, ne0;
+    PetscCall(MeshStrait(geom, REF_RESOLUTION, &ref));
+    PetscCall(BogazMeshGetSizes(ref, &nv0, NULL, NULL));
+    PetscCall(BogazMeshGetEdges(ref, &ne0, NULL, NULL));
+    PetscCall(BogazMeshDestroy(&ref));
+    nv = nv0 * PetscSqr(REF_RESOLUTION / res);
+    ne = ne0 * PetscSqr(REF_RESOLUTION / res);
+    PetscCall(SweSolverEstimateMemory(nv, ne, nlevels, &bytes));
+  } else {
+    nv = bound;
+    ne = 3 * bound;
+  }
+  PetscCall(PetscSNPrintf(what, sizeof(what), "solving at resolution %.1f m (about %.0f nodes, %.0f unknowns%s)", (double)res, (double)nv, (double)(3 * nv + 2 * ne), nlevels > 0 ? ", with the event's output levels" : ""));
+  PetscCall(BogazToolCheckMemory(bytes, what));
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode Run(int argc, char **argv)
 {
   char              geometry[PETSC_MAX_PATH_LEN] = BOGAZ_DATADIR "/bosphorus", out[PETSC_MAX_PATH_LEN] = "bosphorus-scenarios.h5", meshfile[PETSC_MAX_PATH_LEN] = "", eventfile[PETSC_MAX_PATH_LEN] = "";
@@ -139,6 +193,7 @@ static PetscErrorCode Run(int argc, char **argv)
   BogazMesh         mesh;
   SweSolver         s;
   SweScenarioWriter w;
+  SweEvent         *ev = NULL;
   const BogazLine  *stations, *cl;
   int               c;
   double            t0 = Now();
@@ -196,6 +251,8 @@ static PetscErrorCode Run(int argc, char **argv)
   }
   PetscCheck(optind == argc, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "unexpected argument '%s' (see swe-solve --help)", argv[optind]);
 
+  /* a bad event file is refused before any meshing */
+  if (eventfile[0]) PetscCall(SweEventLoad(PETSC_COMM_WORLD, eventfile, &ev));
   PetscCall(BogazGeometryLoad(PETSC_COMM_WORLD, geometry, &geom));
   PetscCall(BogazGeometryGetStations(geom, &nst, &stations));
   PetscCall(BogazGeometryGetRoute(geom, "centreline", &cl));
@@ -205,19 +262,10 @@ static PetscErrorCode Run(int argc, char **argv)
     PetscCall(BogazMeshGetDepth(mesh, &depth));
     PetscCheck(depth, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "mesh file %s has no /mesh/depth", meshfile);
   } else {
-    BogazMeshParams mp;
-    BogazStraitSize ss;
     char            prov[512];
     const char     *crs, *label;
-    PetscCall(BogazMeshParamsDefault(&mp));
-    PetscCall(BogazStraitSizeSetUp(geom, res, 4 * res, &ss));
-    mp.size_fn  = BogazStraitSizeFn;
-    mp.size_ctx = &ss;
-    {
-      const BogazPolygon *water;
-      PetscCall(BogazGeometryGetWater(geom, &water));
-      PetscCall(BogazMeshCreateFromPolygon(PETSC_COMM_WORLD, water, &mp, &mesh));
-    }
+    PetscCall(CheckResolution(geom, res, ev ? (PetscReal)SweEventOutputCount(ev) : 0));
+    PetscCall(MeshStrait(geom, res, &mesh));
     PetscCall(BogazMeshSetDepthFromGeometry(mesh, geom));
     PetscCall(BogazMeshSetRegionsFromGeometry(mesh, geom));
     PetscCall(BogazGeometryGetCRS(geom, &crs));
@@ -226,6 +274,17 @@ static PetscErrorCode Run(int argc, char **argv)
     PetscCall(BogazMeshSetInfo(mesh, crs, prov));
   }
 
+  {
+    /* the mesh is known (meshed or read): its solve must fit too */
+    PetscInt  nv, ne;
+    PetscReal bytes;
+    char      what[256];
+    PetscCall(BogazMeshGetSizes(mesh, &nv, NULL, NULL));
+    PetscCall(BogazMeshGetEdges(mesh, &ne, NULL, NULL));
+    PetscCall(SweSolverEstimateMemory(nv, ne, ev ? (PetscReal)SweEventOutputCount(ev) : 0, &bytes));
+    PetscCall(PetscSNPrintf(what, sizeof(what), "solving on %" PetscInt_FMT " nodes (%" PetscInt_FMT " unknowns%s)", nv, 3 * nv + 2 * ne, ev ? ", with the event's output levels" : ""));
+    PetscCall(BogazToolCheckMemory(bytes, what));
+  }
   PetscCall(SweSolverCreate(PETSC_COMM_WORLD, mesh, &s));
   PetscCall(SweSolverSetParams(s, &par));
   PetscCall(SweSolverSetFromOptions(s));
@@ -242,13 +301,11 @@ static PetscErrorCode Run(int argc, char **argv)
   }
   PetscCall(SweScenarioWriterCreate(PETSC_COMM_WORLD, out, mesh, nst, stations, cl->n, cl->xy, &w));
 
-  if (eventfile[0]) {
-    SweEvent *ev;
+  if (ev) {
     PetscReal d0, w0, f0, cur = 0;
     PetscInt  its;
     OutCtx    oc = {w, Now()};
     char      name[96];
-    PetscCall(SweEventLoad(PETSC_COMM_WORLD, eventfile, &ev));
     SweEventEvaluate(ev, ev->t[0], &d0, &w0, &f0);
     PetscCall(SweSolverSetWind(s, w0, f0));
     /* the event starts from the steady state of its initial forcing */

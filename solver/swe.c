@@ -657,3 +657,17 @@ PetscErrorCode SweSolverGetPeakSpeed(SweSolver s, PetscReal *peak)
   *peak = m;
   PetscFunctionReturn(0);
 }
+
+PetscErrorCode SweSolverEstimateMemory(PetscReal nv, PetscReal ne, PetscReal nlevels, PetscReal *bytes)
+{
+  /* P2 velocity on nodes and edges, P1 elevation. The fit 500 ndof^1.2 bytes (Jacobian, UMFPACK's
+     LU with its fill, Newton and continuation vectors) is the measured peak resident memory of
+     swe-solve: 96 MB at 13,185 unknowns, 729 MB at 138,668, 3.74 GB at 545,926 (one rank), plus
+     64 MB for PETSc and MPI. A transient run keeps every output level (u, v, eta, north_going on
+     the nodes, u, v on the edges) until the event is committed. */
+  PetscReal ndof = 2 * (nv + ne) + nv;
+
+  PetscFunctionBegin;
+  *bytes = 64e6 + 500 * PetscPowReal(ndof, 1.2) + nlevels * (4 * nv + 2 * ne) * sizeof(PetscReal);
+  PetscFunctionReturn(0);
+}
