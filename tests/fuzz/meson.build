@@ -6,6 +6,7 @@ fuzz_targets = {
   'fuzz_options' : bogaz_mesh_dep,
   'fuzz_mesh_h5' : bogaz_mesh_dep,
   'fuzz_traffic' : bogaz_risk_dep,
+  'fuzz_event' : bogaz_solver_dep,
 }
 foreach name, dep : fuzz_targets
   executable(name, name + '.c', dependencies : dep, c_args : fuzz_args, link_args : fuzz_args)

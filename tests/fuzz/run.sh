@@ -14,7 +14,7 @@ mkdir -p "$find"
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:allocator_may_return_null=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 fail=0
 pass=0
-for t in fuzz_geojson fuzz_options fuzz_mesh_h5 fuzz_traffic; do
+for t in fuzz_geojson fuzz_options fuzz_mesh_h5 fuzz_traffic fuzz_event; do
   exe="$build/tests/fuzz/$t"
   work=$(mktemp -d)
   cp -r "$here/corpus/$t/." "$work/"
