@@ -6,10 +6,6 @@
 
 #define DEG (PETSC_PI / 180)
 
-/* The rudder program switches from gamma1 to the counter-rudder gamma2 at this fraction of T. */
-#ifndef SHIP_PROGRAM_SWITCH
-#define SHIP_PROGRAM_SWITCH 0.5
-#endif
 
 static PetscFunctionList ShipAutopilotList       = NULL;
 static PetscBool         ShipAutopilotRegistered = PETSC_FALSE;
@@ -234,7 +230,7 @@ PetscErrorCode ShipAutopilotPerceivedCurrent_Private(ShipAutopilot ap, BogazCurr
 /* ------------------------------------------------------------------ rudder program (study) */
 PetscReal ShipRudderProgram(const PetscReal g[3], PetscReal rate, PetscReal t)
 {
-  /* the order is gamma1 on [0, T/2), gamma2 on [T/2, T), midships after T; the rudder follows
+  /* the order is gamma1 on [0, T/3), gamma2 on [T/3, T), midships after T; the rudder follows
      at the rate limit starting from midships. Returned: the rudder angle at t. */
   PetscReal T = g[2], d = 0, tt = 0;
   PetscReal order[3] = {g[0], g[1], 0}, tend[3] = {SHIP_PROGRAM_SWITCH * T, T, PETSC_MAX_REAL};
@@ -309,16 +305,21 @@ static PetscErrorCode ProgramSolve(Ship ship, PetscReal n, const ShipState *st, 
   Tmin = PetscMax(10.0, 0.6 * PetscSqrtReal(dRx * dRx + dRy * dRy) / U);
   Tmax = 2.0 * PetscMax(PetscSqrtReal(dRx * dRx + dRy * dRy), L) / U;
   if (g[2] <= 0) {
-    /* initial guess from a first-order (Nomoto K) model: heading rate k delta, k = K' U / L */
-    PetscReal k, a, b, T;
+    /* initial guess from a first-order (Nomoto K) model, heading rate k delta with k = K' U / L,
+       and small heading changes: with the switch at s T,
+         s g1 + (1 - s) g2                 = dphi / (k T)
+         (s^2/2 + s (1 - s)) g1 + (1 - s)^2/2 g2 = dRy / (U k T^2) */
+    const PetscReal sw = SHIP_PROGRAM_SWITCH, a11 = sw, a12 = 1 - sw, a21 = 0.5 * sw * sw + sw * (1 - sw), a22 = 0.5 * (1 - sw) * (1 - sw);
+    PetscReal       k, a, b, T, det;
     if (ship->kturn <= 0) PetscCall(TurningGain(ship, &ship->kturn));
     Kp   = ship->kturn;
     k    = PetscMax(Kp, 0.05) * U / L;
     T    = PetscMin(Tmax, PetscMax(Tmin, PetscSqrtReal(dRx * dRx + dRy * dRy) / U * (1 + 0.1 * PetscAbsReal(dphi))));
-    a    = 2 * dphi / (k * T);
-    b    = 4 * dRy / (U * k * T * T);
-    g[0] = PetscMax(-0.9 * gmax, PetscMin(0.9 * gmax, b - 0.5 * a));
-    g[1] = PetscMax(-0.9 * gmax, PetscMin(0.9 * gmax, 1.5 * a - b));
+    a    = dphi / (k * T);
+    b    = dRy / (U * k * T * T);
+    det  = a11 * a22 - a12 * a21;
+    g[0] = PetscMax(-0.9 * gmax, PetscMin(0.9 * gmax, (a * a22 - a12 * b) / det));
+    g[1] = PetscMax(-0.9 * gmax, PetscMin(0.9 * gmax, (a11 * b - a21 * a) / det));
     g[2] = T;
   }
   g[2] = PetscMax(Tmin, PetscMin(Tmax, g[2]));
@@ -737,7 +738,7 @@ PetscErrorCode ShipAutopilotCreate_Study(ShipAutopilot ap)
   PetscCall(PetscNew(&D));
   PetscCall(LOSDataInit(ap, &D->los));
   D->replan   = 10;
-  D->turn_max = 30;
+  D->turn_max = 20;
   PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "The study's manoeuvre decider", "ShipAutopilot");
   PetscCall(PetscOptionsReal("-ap_replan", "Re-planning interval of a manoeuvre under way (s; 0: never)", "ShipAutopilot", D->replan, &D->replan, NULL));
   PetscCall(PetscOptionsReal("-ap_turn_max", "Largest route heading change between ship and destination (deg)", "ShipAutopilot", D->turn_max, &D->turn_max, NULL));

@@ -273,6 +273,11 @@ PetscErrorCode ShipAutopilotGetStats(ShipAutopilot ap, ShipAutopilotStats *stats
 PetscErrorCode ShipRudderProgramSolve(Ship ship, PetscReal n, const ShipState *st, const PetscReal current[2],
                                       PetscReal dRx, PetscReal dRy, PetscReal dphi, PetscReal gamma[3],
                                       PetscBool *converged, PetscInt *its, PetscReal *residual);
+/* The program orders gamma1 for the first SHIP_PROGRAM_SWITCH of T, then the counter-rudder
+   gamma2 until T, then midships. A third rather than a half: a re-planning pilot sails only the
+   start of each program, and with the switch at T/2 the programs put their effort into a
+   counter-rudder that was never reached (the 200 m ships oscillated out of their lanes). */
+#define SHIP_PROGRAM_SWITCH (1.0 / 3.0)
 /* Rudder order of the program at time t after its start (rad). Pure. */
 PetscReal ShipRudderProgram(const PetscReal gamma[3], PetscReal rudder_rate, PetscReal t);
 

@@ -15,15 +15,18 @@ static PetscErrorCode TestProgramShape(void)
   PetscFunctionBegin;
   EXPECT(ShipRudderProgram(g, rate, 0) == 0, "program starts amidships");
   EXPECT(PetscAbsReal(ShipRudderProgram(g, rate, 5) - 5 * rate) < 1e-15, "program ramps at the rate limit");
-  EXPECT(PetscAbsReal(ShipRudderProgram(g, rate, 40) - g[0]) < 1e-15, "program holds gamma1");
-  EXPECT(PetscAbsReal(ShipRudderProgram(g, rate, 52) - (g[0] - 2 * rate)) < 1e-12, "program ramps towards gamma2 after T/2");
+  EXPECT(PetscAbsReal(ShipRudderProgram(g, rate, 30) - g[0]) < 1e-15, "program holds gamma1");
+  EXPECT(PetscAbsReal(ShipRudderProgram(g, rate, 100 * SHIP_PROGRAM_SWITCH + 2) - (g[0] - 2 * rate)) < 1e-12, "program ramps towards gamma2 after the switch at T/3");
   EXPECT(PetscAbsReal(ShipRudderProgram(g, rate, 99) - g[1]) < 1e-15, "program holds gamma2");
   EXPECT(PetscAbsReal(ShipRudderProgram(g, rate, 200)) < 1e-15, "program ends amidships");
   PetscFunctionReturn(0);
 }
 
 /* A bend of angle phi (starboard positive) met by the isosceles-triangle rule: ship and
-   destination at the same distance a from the intersection of the heading line with the route. */
+   destination at the same distance a from the intersection of the heading line with the route.
+   Run with a = max(4 LOA, 400 m): with the counter-rudder switch at T/3 the tightest 80 deg bend
+   one program turns a 192 m ship through at 10 kn has a of about 3.6 L (about 3.1 L with the switch
+   at T/2; 700 m: gamma1 32 deg). */
 static PetscErrorCode Bend(Ship ship, PetscReal phi, PetscReal a, const PetscReal cur[2], PetscReal U)
 {
   BogazCurrent c;
@@ -41,7 +44,7 @@ static PetscErrorCode Bend(Ship ship, PetscReal phi, PetscReal a, const PetscRea
   PetscCall(ShipRudderProgramSolve(ship, n, &st, cur, dRx, dRy, phi, g, &conv, &its, &res));
   EXPECT(conv, "Newton failed for a %.0f deg bend (L %.0f m, current %.2f, %.2f m/s): residual %g after %" PetscInt_FMT " iterations", (double)(phi / DEG), (double)p.L, (double)cur[0], (double)cur[1], (double)res, its);
   /* replay the program through the ship model: the constraints hold */
-  PetscCall(ShipAdvance(ship, c, n, g[0], 0.5 * g[2], &st, &out));
+  PetscCall(ShipAdvance(ship, c, n, g[0], SHIP_PROGRAM_SWITCH * g[2], &st, &out));
   PetscCall(ShipAdvance(ship, c, n, g[1], g[2], &st, &out));
   e[0] = st.y, e[1] = st.x, e[2] = st.psi;
   EXPECT(PetscAbsReal(e[0] - dRx) < 0.011 * p.L && PetscAbsReal(e[1] - dRy) < 0.011 * p.L && PetscAbsReal(e[2] - phi) < 0.6 * DEG, "replayed program misses: (%.1f, %.1f) m, %.2f deg; wanted (%.1f, %.1f) m, %.1f deg", (double)e[0], (double)e[1], (double)(e[2] / DEG), (double)dRx, (double)dRy, (double)(phi / DEG));
@@ -116,7 +119,7 @@ static PetscErrorCode Run(void)
     for (int c = 0; c < 3; c++) {
       for (int b = 0; b < 2; b++) {
         PetscReal phi = (b ? 80 : 45) * DEG * (c == 1 ? -1 : 1);
-        PetscCall(Bend(ship, phi, PetscMax(6 * loas[l], 800.0) * 0.5, currents[c], 10 * KNOT));
+        PetscCall(Bend(ship, phi, PetscMax(4 * loas[l], 400.0), currents[c], 10 * KNOT));
       }
     }
     PetscCall(ShipDestroy(&ship));

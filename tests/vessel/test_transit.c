@@ -12,7 +12,7 @@
 #define DEG (PETSC_PI / 180)
 
 static PetscErrorCode Transit(const char *field, BogazGeometry geom, BogazCurrent cur, const char *ap_type, PetscReal loa, PetscBool north, PetscReal eps,
-                              PetscReal tau, PetscBool expect_lane, ShipTransitResult *res)
+                              PetscReal tau, PetscInt expect, ShipTransitResult *res)
 {
   Ship             ship;
   ShipAutopilot    ap;
@@ -20,6 +20,7 @@ static PetscErrorCode Transit(const char *field, BogazGeometry geom, BogazCurren
   ShipTransitSpec  spec;
   const BogazLine *line;
   PetscInt         nst, ncrossed = 0;
+  const PetscBool  expect_lane = expect >= 2 ? PETSC_TRUE : PETSC_FALSE, expect_complete = expect >= 1 ? PETSC_TRUE : PETSC_FALSE;
 
   PetscFunctionBegin;
   PetscCall(BogazGeometryGetRoute(geom, north ? "northbound" : "southbound", &line));
@@ -39,12 +40,12 @@ static PetscErrorCode Transit(const char *field, BogazGeometry geom, BogazCurren
   nst = res->nstation;
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%-8s %-7s %s LOA %3.0f m eps %.2f tau %2.0f s: %s in %6.0f s, max offset %5.1f m, lane margin %6.1f m (at s = %5.0f m), shore clearance %6.1f m, stations %" PetscInt_FMT "/%" PetscInt_FMT ", manoeuvres %" PetscInt_FMT ", re-plans %" PetscInt_FMT ", Newton its %" PetscInt_FMT ", damped %" PetscInt_FMT ", fallbacks %" PetscInt_FMT "%s%s%s\n",
                         field, ap_type, north ? "north" : "south", (double)loa, (double)eps, (double)tau, res->completed ? "completed" : "stopped", (double)res->duration, (double)res->max_offset, (double)(-res->lane_excess), (double)res->lane_excess_s, (double)res->min_clearance, ncrossed, nst, res->stats.manoeuvres, res->stats.replans, res->stats.newton_iterations, res->stats.newton_damped, res->stats.fallbacks,
-                        res->event.type ? ", event: " : "", res->event.type ? ShipEventTypes[res->event.type] : "", expect_lane ? "" : " (not asserted)"));
-  if (expect_lane) {
+                        res->event.type ? ", event: " : "", res->event.type ? ShipEventTypes[res->event.type] : "", expect_lane ? "" : (expect_complete ? " (lane not asserted)" : " (not asserted)")));
+  if (expect_complete) {
     EXPECT(res->completed && res->event.type == SHIP_EVENT_NONE, "%s field, %s: %s transit of a %g m ship did not complete without contact (event %s at t = %g s)", field, ap_type, north ? "northbound" : "southbound", (double)loa, ShipEventTypes[res->event.type], (double)res->event.t);
-    EXPECT(res->lane_excess <= 0, "%s field, %s: %s %g m ship left its lane by %.1f m at route arc length %.0f m", field, ap_type, north ? "northbound" : "southbound", (double)loa, (double)res->lane_excess, (double)res->lane_excess_s);
     EXPECT(ncrossed == nst, "%s field, %s: crossed %" PetscInt_FMT " of %" PetscInt_FMT " stations", field, ap_type, ncrossed, nst);
   }
+  if (expect_lane) EXPECT(res->lane_excess <= 0, "%s field, %s: %s %g m ship left its lane by %.1f m at route arc length %.0f m", field, ap_type, north ? "northbound" : "southbound", (double)loa, (double)res->lane_excess, (double)res->lane_excess_s);
   if (!strcmp(ap_type, "study")) {
     /* the decider ran, counted its Newton solves and fallbacks */
     EXPECT(res->stats.manoeuvres > 0 && res->stats.newton_iterations >= res->stats.manoeuvres && res->stats.fallbacks <= res->stats.manoeuvres, "study autopilot statistics inconsistent: %" PetscInt_FMT " manoeuvres, %" PetscInt_FMT " iterations, %" PetscInt_FMT " fallbacks", res->stats.manoeuvres, res->stats.newton_iterations, res->stats.fallbacks);
@@ -59,9 +60,10 @@ static PetscErrorCode Transit(const char *field, BogazGeometry geom, BogazCurren
   PetscFunctionReturn(0);
 }
 
-/* The four perfect-pilot transits (50 and 200 m, both ways) with both autopilots. Asserted:
-   LOS-PID in all four; the study's decider for the 50 m ships. The study's decider with the
-   200 m ship does not yet keep its lane everywhere (vessel/README.md): printed, not asserted. */
+/* The four perfect-pilot transits (50 and 200 m, both ways) with both autopilots. Asserted: lane
+   keeping for LOS-PID in all four and for the study's decider with the 50 m ships; the study's
+   decider takes the 200 m ships through without contact, but within about +-10 m of the lane
+   edge at Kandilli (vessel/README.md): completion asserted, the lane margin printed. */
 static PetscErrorCode LaneKeeping(const char *field, BogazGeometry geom, BogazCurrent cur)
 {
   ShipTransitResult r;
@@ -70,9 +72,9 @@ static PetscErrorCode LaneKeeping(const char *field, BogazGeometry geom, BogazCu
   PetscFunctionBegin;
   for (int l = 0; l < 2; l++)
     for (int d = 0; d < 2; d++) {
-      PetscCall(Transit(field, geom, cur, "los-pid", loas[l], d == 0, 1.0, 0, PETSC_TRUE, &r));
+      PetscCall(Transit(field, geom, cur, "los-pid", loas[l], d == 0, 1.0, 0, 2, &r));
       PetscCall(ShipTransitResultReset(&r));
-      PetscCall(Transit(field, geom, cur, "study", loas[l], d == 0, 1.0, 0, l == 0 ? PETSC_TRUE : PETSC_FALSE, &r));
+      PetscCall(Transit(field, geom, cur, "study", loas[l], d == 0, 1.0, 0, l == 0 ? 2 : 1, &r));
       PetscCall(ShipTransitResultReset(&r));
     }
   PetscFunctionReturn(0);
@@ -100,7 +102,7 @@ static PetscErrorCode Run(const char *swe_solve)
   PetscCall(BogazCurrentCreateFromScenario(PETSC_COMM_WORLD, file, 0.35, &cur));
   PetscCall(LaneKeeping("analytic", geom, cur));
   /* pilot errors (reported) */
-  PetscCall(Transit("analytic", geom, cur, "los-pid", 200, PETSC_FALSE, 0.8, 60, PETSC_FALSE, &r));
+  PetscCall(Transit("analytic", geom, cur, "los-pid", 200, PETSC_FALSE, 0.8, 60, 0, &r));
   PetscCall(ShipTransitResultReset(&r));
   PetscCall(BogazCurrentDestroy(&cur));
 
