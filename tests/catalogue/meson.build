@@ -7,3 +7,7 @@ if python3.found()
             meson.project_source_root() / 'data', meson.project_source_root() / 'examples'],
     suite : ['catalogue'], timeout : 600)
 endif
+if python3.found()
+  test('interrupt', python3, args : [files('test_interrupt.py'), swe_solve, traffic_risk, write_scenario],
+    suite : ['interrupt'], timeout : 600)
+endif
