@@ -27,3 +27,7 @@ endif
 if python3.found()
   test('test_event', python3, args : [files('test_event.py'), swe_solve], suite : ['solver', 'cli'], timeout : 600)
 endif
+
+if python3.found()
+  test('test_rerun', python3, args : [files('test_rerun.py'), swe_solve], suite : ['solver', 'cli'], timeout : 300)
+endif
