@@ -17,7 +17,12 @@ def main():
     args = ap.parse_args()
     np, h5py, _ = bf.modules(TOOL)
     d = args.folder
+    if not os.path.isdir(d):
+        bf.fail(TOOL, f"{d} is not a folder (the demo's output folder)")
     scen = os.path.join(d, "bosphorus-scenarios.h5")
+    if not os.path.exists(scen):
+        bf.fail(TOOL, f"{scen} does not exist: run the sweep first (make demo)")
+    bf.read_scenario(TOOL, scen, 0.35)  # a readable scenario file with the mean state, or a clear error
     lines = ["# bogaz demo: the Bosphorus", ""]
     with h5py.File(scen, "r") as f:
         m = f["mesh"]

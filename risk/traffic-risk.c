@@ -4,7 +4,6 @@
 #include "bogaz_risk.h"
 #include "bogaz_vessel.h"
 
-#include <errno.h>
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -93,23 +92,22 @@ static PetscErrorCode Monitor(void *ctx, PetscInt done, PetscInt total)
 
 static const char *cause_key[4] = {"head_on", "overtaking", "failure_to_turn", "powered_grounding"};
 
-static PetscErrorCode WriteText(const char path[], const char *kind, PetscErrorCode (*fn)(FILE *, void *), void *ctx)
+/* One text output through a registered temporary: renamed over path when complete, removed on
+   failure or signal. */
+static PetscErrorCode WriteText(const char path[], PetscErrorCode (*fn)(FILE *, void *), void *ctx)
 {
-  char  tmp[PETSC_MAX_PATH_LEN];
-  FILE *fp;
-  int   ok;
+  char           tmp[PETSC_MAX_PATH_LEN];
+  FILE          *fp;
+  PetscErrorCode ierr;
 
   PetscFunctionBegin;
-  PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp-%d", path, (int)getpid()));
-  fp = fopen(tmp, "w");
-  PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot create %s: %s", tmp, strerror(errno));
-  PetscCall(fn(fp, ctx));
-  ok = !ferror(fp);
-  ok &= fclose(fp) == 0;
-  if (!ok || rename(tmp, path) != 0) {
-    unlink(tmp);
-    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot write the %s file %s", kind, path);
+  PetscCall(BogazFileCreateTemp(path, tmp, sizeof(tmp), &fp));
+  ierr = fn(fp, ctx);
+  if (ierr) {
+    PetscCall(BogazFileDiscard(&fp, tmp));
+    PetscCall(ierr);
   }
+  PetscCall(BogazFileCommit(&fp, tmp, path));
   PetscFunctionReturn(0);
 }
 
@@ -528,15 +526,17 @@ static PetscErrorCode Run(int argc, char **argv)
   PetscCall(BogazGeometryGetRegions(rep.geom, &rep.nreg, NULL, &rep.names));
   if (rank == 0) {
     char base[PETSC_MAX_PATH_LEN], path[PETSC_MAX_PATH_LEN];
+    BogazToolHoldSignals(); /* the four outputs change together: a signal waits until they are written */
     PetscCall(PetscStrncpy(base, out, sizeof(base)));
     base[strlen(base) - 3] = 0;
     PetscCall(H5Write(out, &rep, study));
     PetscCall(PetscSNPrintf(path, sizeof(path), "%s.json", base));
-    PetscCall(WriteText(path, "JSON", JsonWrite, &rep));
+    PetscCall(WriteText(path, JsonWrite, &rep));
     PetscCall(PetscSNPrintf(path, sizeof(path), "%s.csv", base));
-    PetscCall(WriteText(path, "CSV", CsvWrite, &rep));
+    PetscCall(WriteText(path, CsvWrite, &rep));
     PetscCall(PetscSNPrintf(path, sizeof(path), "%s.geojson", base));
-    PetscCall(WriteText(path, "GeoJSON", GeoJsonWrite, &rep));
+    PetscCall(WriteText(path, GeoJsonWrite, &rep));
+    BogazToolReleaseSignals();
     if (json) PetscCall(JsonWrite(stdout, &rep));
     else {
       PetscCall(PrintTable(&rep));

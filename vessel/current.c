@@ -173,8 +173,9 @@ static PetscErrorCode CreateFromScenario(MPI_Comm comm, const char path[], const
     H5E_END_TRY;
     PetscCheck(ok > 0, comm, PETSC_ERR_FILE_OPEN, "cannot open scenario file %s (missing or not HDF5)", path);
   }
-  file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
-  PetscCheck(file >= 0, comm, PETSC_ERR_FILE_OPEN, "cannot open scenario file %s", path);
+  H5E_BEGIN_TRY { file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT); }
+  H5E_END_TRY; /* our message, not HDF5's error stack, for a damaged or truncated file */
+  PetscCheck(file >= 0, comm, PETSC_ERR_FILE_OPEN, "cannot open scenario file %s (damaged or truncated HDF5)", path);
   PetscCall(ReadStringAttr(file, path, "bogaz_format", buf, sizeof(buf)));
   PetscCheck(!strcmp(buf, "bogaz-scenario"), comm, PETSC_ERR_FILE_UNEXPECTED, "%s: bogaz_format is '%s', not 'bogaz-scenario'", path, buf);
   {

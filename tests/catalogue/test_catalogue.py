@@ -313,6 +313,9 @@ with tempfile.TemporaryDirectory() as tmp:
     case("examples", "plot_risk_map: truncated GeoJSON", P("plot_risk_map.py") + [geojson_bad, "--out", "out.png"], "not a GeoJSON FeatureCollection", ["out.png"])
     case("examples", "compare_risk: one summary", P("compare_risk.py") + [risk_json, "--out", "cmp"], "two or more", ["cmp.md", "cmp.csv", "cmp.png"])
     case("examples", "compare_risk: not a summary", P("compare_risk.py") + [risk_list, risk_json, "--out", "cmp"], "not a traffic-risk summary", ["cmp.md", "cmp.csv", "cmp.png"])
+    case("examples", "demo_report: missing folder", P("demo_report.py") + [os.path.join(fix, "no-such-folder")], "is not a folder", [])
+    case("examples", "demo_report: folder without the sweep", P("demo_report.py") + ["."], "does not exist: run the sweep first", ["REPORT.md"])
+    case("examples", "orkoz_event: steady file, no event", P("orkoz_event.py") + [scen, risk_json, "--mean", risk_json, "--out", "ev"], "0 transient scenarios", ["ev.md", "ev.csv", "ev_risk.png"])
     case("examples", "compare_risk: truncated summary", P("compare_risk.py") + [risk_trunc, risk_json, "--out", "cmp"], "not a readable JSON summary", ["cmp.md", "cmp.csv", "cmp.png"])
 
     with concurrent.futures.ThreadPoolExecutor(max_workers=4) as pool:
