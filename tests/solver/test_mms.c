@@ -63,58 +63,6 @@ static void SubTriangle(PetscInt k, PetscReal corner[3][3])
   memcpy(&corner[0][0], &c[0][0], 9 * sizeof(PetscReal));
 }
 
-static PetscInt FindEdge(PetscInt ne, const PetscInt edge[], PetscInt a, PetscInt b)
-{
-  PetscInt lo = 0, hi = ne - 1, u = PetscMin(a, b), w = PetscMax(a, b);
-  while (lo <= hi) {
-    PetscInt mid = (lo + hi) / 2;
-    if (edge[2 * mid] == u && edge[2 * mid + 1] == w) return mid;
-    if (edge[2 * mid] < u || (edge[2 * mid] == u && edge[2 * mid + 1] < w)) lo = mid + 1;
-    else hi = mid - 1;
-  }
-  return -1;
-}
-
-/* Uniform refinement (each triangle into four at its edge midpoints), depth re-evaluated. */
-static PetscErrorCode Refine(BogazMesh coarse, BogazMesh *fine)
-{
-  PetscInt         nv, nt, nb, ne, *tri, *be, *bt;
-  const PetscInt  *ctri, *edge, *tedge, *cbe, *cbt;
-  const PetscReal *cxy;
-  PetscReal       *xy, *h;
-
-  PetscFunctionBegin;
-  PetscCall(BogazMeshGetSizes(coarse, &nv, &nt, &nb));
-  PetscCall(BogazMeshGetEdges(coarse, &ne, &edge, &tedge));
-  PetscCall(BogazMeshGetNodes(coarse, &cxy));
-  PetscCall(BogazMeshGetTriangles(coarse, &ctri));
-  PetscCall(BogazMeshGetBoundary(coarse, &cbe, &cbt));
-  PetscCall(PetscMalloc5(2 * (nv + ne), &xy, 12 * nt, &tri, 4 * nb, &be, 2 * nb, &bt, nv + ne, &h));
-  PetscCall(PetscArraycpy(xy, cxy, 2 * nv));
-  for (PetscInt e = 0; e < ne; e++) {
-    xy[2 * (nv + e)]     = 0.5 * (cxy[2 * edge[2 * e]] + cxy[2 * edge[2 * e + 1]]);
-    xy[2 * (nv + e) + 1] = 0.5 * (cxy[2 * edge[2 * e] + 1] + cxy[2 * edge[2 * e + 1] + 1]);
-  }
-  for (PetscInt i = 0; i < nv + ne; i++) h[i] = LinearDepth(xy[2 * i], xy[2 * i + 1], NULL);
-  for (PetscInt t = 0; t < nt; t++) {
-    PetscInt v0 = ctri[3 * t], v1 = ctri[3 * t + 1], v2 = ctri[3 * t + 2], m0 = nv + tedge[3 * t], m1 = nv + tedge[3 * t + 1], m2 = nv + tedge[3 * t + 2];
-    PetscInt c[12] = {v0, m2, m1, m2, v1, m0, m1, m0, v2, m0, m1, m2};
-    PetscCall(PetscArraycpy(&tri[12 * t], c, 12));
-  }
-  for (PetscInt b = 0; b < nb; b++) {
-    PetscInt m = nv + FindEdge(ne, edge, cbe[2 * b], cbe[2 * b + 1]);
-    be[4 * b]     = cbe[2 * b];
-    be[4 * b + 1] = m;
-    be[4 * b + 2] = m;
-    be[4 * b + 3] = cbe[2 * b + 1];
-    bt[2 * b] = bt[2 * b + 1] = cbt[b];
-  }
-  PetscCall(BogazMeshCreateFromArrays(PETSC_COMM_WORLD, nv + ne, xy, 4 * nt, tri, 2 * nb, be, bt, fine));
-  PetscCall(BogazMeshSetDepth(*fine, h));
-  PetscCall(PetscFree5(xy, tri, be, bt, h));
-  PetscFunctionReturn(0);
-}
-
 static PetscErrorCode Level(PetscInt lev, PetscReal *eu, PetscReal *eg, PetscReal *ee, PetscInt *its)
 {
   BogazMesh        mesh;
@@ -127,14 +75,11 @@ static PetscErrorCode Level(PetscInt lev, PetscReal *eu, PetscReal *eg, PetscRea
   PetscReal       *u, *v, *eta, *ue, *ve, su = 0, sg = 0, se = 0;
 
   PetscFunctionBegin;
-  /* nested meshes: a distorted coarse mesh, refined uniformly lev times */
-  PetscCall(ChannelMeshJitter(ML, MW, 6, 3, NULL, LinearDepth, NULL, 0.3, &mesh));
-  for (PetscInt l = 0; l < lev; l++) {
-    BogazMesh fine;
-    PetscCall(Refine(mesh, &fine));
-    PetscCall(BogazMeshDestroy(&mesh));
-    mesh = fine;
-  }
+  /* a distorted mesh at each level, every interior node moved by up to 0.3 of its cell: uniform
+     refinement of one distorted mesh would be piecewise uniform at every level, where P2
+     superconverges by half an order (measured 3.6 for u, 2.5 for its gradient) and the design
+     orders would not be tested */
+  PetscCall(ChannelMeshJitter(ML, MW, 6 << lev, 3 << lev, NULL, LinearDepth, NULL, 0.3, &mesh));
   PetscCall(BogazMeshGetSizes(mesh, &nv, &nt, &nb));
   PetscCall(BogazMeshGetEdges(mesh, &ne, &edge, &tedge));
   PetscCall(BogazMeshGetNodes(mesh, &xy));
@@ -232,10 +177,10 @@ static PetscErrorCode Run(void)
   og = Slope(3, h + 1, eg + 1);
   oe = Slope(3, h + 1, ee + 1);
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "MMS fitted orders (finest three levels): u L2 %.3f (design 3), grad u L2 %.3f (design 2), eta L2 %.3f (design 2)\n", (double)ou, (double)og, (double)oe));
-  /* the velocity errors approach their orders from above on these meshes (L2 3.6 here, 3.45 one level
-     finer; gradient 2.5): they are held to at least the design order minus 0.2, eta to within 0.2 */
-  EXPECT(ou >= 3 - 0.2, "velocity L2 order %g below 3 - 0.2", (double)ou);
-  EXPECT(og >= 2 - 0.2, "velocity gradient L2 order %g below 2 - 0.2", (double)og);
+  /* on the independently distorted meshes (measured 2.92, 1.99, 2.03) every order is held to
+     within 0.2 of its design order */
+  EXPECT(PetscAbsReal(ou - 3) <= 0.2, "velocity L2 order %g not within 0.2 of 3", (double)ou);
+  EXPECT(PetscAbsReal(og - 2) <= 0.2, "velocity gradient L2 order %g not within 0.2 of 2", (double)og);
   EXPECT(PetscAbsReal(oe - 2) <= 0.2, "elevation L2 order %g not within 0.2 of 2", (double)oe);
   PetscFunctionReturn(0);
 }
