@@ -535,6 +535,9 @@ typedef struct {
   PetscReal J[9];            /* Jacobian of the last solve, carried to the next (Broyden) */
   PetscBool jvalid;
   PetscReal turn_max;        /* largest route heading change between the ship and its destination, rad */
+  PetscInt  ncand;            /* further candidate destinations tried when a program fails */
+  PetscReal dcand;            /* their spacing along the route, m */
+  PetscReal sdest, keep_dest; /* route arc length of the destination; re-plans keep it while this many L ahead (0: never) */
   LOSData   los;
 } StudyData;
 
@@ -695,11 +698,28 @@ static PetscErrorCode StudyCommand(ShipAutopilot ap, BogazCurrent cur, PetscReal
   {
     PetscReal g[3] = {0, 0, 0}, res, dphi;
     PetscBool conv;
-    D->pdest[0] = pd[0];
-    D->pdest[1] = pd[1];
-    D->hdest    = hd;
+    /* a re-plan keeps the destination of the manoeuvre under way while it is still at least
+       keep_dest ahead (a destination that recedes with the ship lets every re-plan put the
+       effort into the part of the program that is never sailed) */
+    if (!(replan && D->keep_dest > 0 && D->sdest - s >= D->keep_dest * L)) {
+      D->pdest[0] = pd[0];
+      D->pdest[1] = pd[1];
+      D->hdest    = hd;
+      D->sdest    = sd;
+    } else sd = D->sdest;
     if (replan) PetscCall(PetscArraycpy(g, D->g, 3)); /* warm start: the program under way */
     PetscCall(StudySolve(ap, D, n, st, cp, g, &dphi, &conv, &res));
+    /* no program reaches this destination (in a bend, a large heading change over a short
+       distance asks for more than the rudder gives): the pilot picks the next candidate
+       destination points further along the route before giving up */
+    for (PetscInt k = 1; !conv && k <= D->ncand && sd + k * D->dcand < len; k++) {
+      ShipRoutePoint(ap->route, sd + k * D->dcand, D->pdest, &D->hdest);
+      D->sdest = sd + k * D->dcand;
+      g[0] = g[1] = g[2] = 0;
+      D->jvalid = PETSC_FALSE;
+      PetscCall(StudySolve(ap, D, n, st, cp, g, &dphi, &conv, &res));
+      ap->stats.retargets++;
+    }
     if (replan) ap->stats.replans++;
     else ap->stats.manoeuvres++;
     if (conv) {
@@ -739,11 +759,18 @@ PetscErrorCode ShipAutopilotCreate_Study(ShipAutopilot ap)
   PetscCall(LOSDataInit(ap, &D->los));
   D->replan   = 10;
   D->turn_max = 20;
+  D->ncand    = 4;
+  D->keep_dest = 2;
+  D->dcand    = 0.5;
   PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "The study's manoeuvre decider", "ShipAutopilot");
   PetscCall(PetscOptionsReal("-ap_replan", "Re-planning interval of a manoeuvre under way (s; 0: never)", "ShipAutopilot", D->replan, &D->replan, NULL));
+  PetscCall(PetscOptionsInt("-ap_candidates", "Further destination candidates tried when no program reaches the first", "ShipAutopilot", D->ncand, &D->ncand, NULL));
+  PetscCall(PetscOptionsReal("-ap_candidate_step", "Spacing of the candidates along the route (in ship lengths)", "ShipAutopilot", D->dcand, &D->dcand, NULL));
+  PetscCall(PetscOptionsReal("-ap_keep_dest", "Re-plans keep the destination while it is this many ship lengths ahead (0: recede)", "ShipAutopilot", D->keep_dest, &D->keep_dest, NULL));
   PetscCall(PetscOptionsReal("-ap_turn_max", "Largest route heading change between ship and destination (deg)", "ShipAutopilot", D->turn_max, &D->turn_max, NULL));
   PetscOptionsEnd();
   D->turn_max *= DEG;
+  D->dcand *= ap->ship->model.p.L;
   ap->data         = D;
   ap->ops.command  = StudyCommand;
   ap->ops.destroy  = StudyDestroy;

@@ -38,8 +38,8 @@ static PetscErrorCode Transit(const char *field, BogazGeometry geom, BogazCurren
   PetscCall(ShipTransitRun(ship, ap, cur, route, geom, &spec, res));
   for (PetscInt i = 0; i < res->nstation; i++) ncrossed += res->station[i].crossed;
   nst = res->nstation;
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%-8s %-7s %s LOA %3.0f m eps %.2f tau %2.0f s: %s in %6.0f s, max offset %5.1f m, lane margin %6.1f m (at s = %5.0f m), shore clearance %6.1f m, stations %" PetscInt_FMT "/%" PetscInt_FMT ", manoeuvres %" PetscInt_FMT ", re-plans %" PetscInt_FMT ", Newton its %" PetscInt_FMT ", damped %" PetscInt_FMT ", fallbacks %" PetscInt_FMT "%s%s%s\n",
-                        field, ap_type, north ? "north" : "south", (double)loa, (double)eps, (double)tau, res->completed ? "completed" : "stopped", (double)res->duration, (double)res->max_offset, (double)(-res->lane_excess), (double)res->lane_excess_s, (double)res->min_clearance, ncrossed, nst, res->stats.manoeuvres, res->stats.replans, res->stats.newton_iterations, res->stats.newton_damped, res->stats.fallbacks,
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%-8s %-7s %s LOA %3.0f m eps %.2f tau %2.0f s: %s in %6.0f s, max offset %5.1f m, lane margin %6.1f m (at s = %5.0f m), shore clearance %6.1f m, stations %" PetscInt_FMT "/%" PetscInt_FMT ", manoeuvres %" PetscInt_FMT ", re-plans %" PetscInt_FMT ", Newton its %" PetscInt_FMT ", damped %" PetscInt_FMT ", fallbacks %" PetscInt_FMT ", retargets %" PetscInt_FMT "%s%s%s\n",
+                        field, ap_type, north ? "north" : "south", (double)loa, (double)eps, (double)tau, res->completed ? "completed" : "stopped", (double)res->duration, (double)res->max_offset, (double)(-res->lane_excess), (double)res->lane_excess_s, (double)res->min_clearance, ncrossed, nst, res->stats.manoeuvres, res->stats.replans, res->stats.newton_iterations, res->stats.newton_damped, res->stats.fallbacks, res->stats.retargets,
                         res->event.type ? ", event: " : "", res->event.type ? ShipEventTypes[res->event.type] : "", expect_lane ? "" : (expect_complete ? " (lane not asserted)" : " (not asserted)")));
   if (expect_complete) {
     EXPECT(res->completed && res->event.type == SHIP_EVENT_NONE, "%s field, %s: %s transit of a %g m ship did not complete without contact (event %s at t = %g s)", field, ap_type, north ? "northbound" : "southbound", (double)loa, ShipEventTypes[res->event.type], (double)res->event.t);
@@ -52,6 +52,14 @@ static PetscErrorCode Transit(const char *field, BogazGeometry geom, BogazCurren
     /* the study's method steers: most manoeuvres are sailed on a converged rudder program, not
        handed to the conventional controller */
     if (expect_lane) EXPECT(2 * res->stats.fallbacks <= res->stats.manoeuvres, "%s field: %" PetscInt_FMT " of %" PetscInt_FMT " manoeuvres fell back to the conventional controller", field, res->stats.fallbacks, res->stats.manoeuvres);
+    /* and rarely: at most 3 fallbacks per transit, except for the 200 m ship southbound (8 m/s
+       through the water plus a following current), for which no program within the 35 deg rudder
+       reaches any candidate beyond the Yenikoy and Kandilli bends at 4-6 of its 17-20 manoeuvres
+       (vessel/README.md) */
+    if (expect_lane) {
+      const PetscInt fmax = (loa > 100 && !north) ? 8 : 3;
+      EXPECT(res->stats.fallbacks <= fmax, "%s field, study: %s %g m ship fell back to the conventional controller %" PetscInt_FMT " times (at most %" PetscInt_FMT ")", field, north ? "northbound" : "southbound", (double)loa, res->stats.fallbacks, fmax);
+    }
   }
   EXPECT(res->completed || res->event.type != SHIP_EVENT_NONE || res->duration >= 3 * 3600 - 1, "a transit must end at the route end, at an event or at the time limit");
   PetscCall(ShipAutopilotDestroy(&ap));
@@ -61,9 +69,8 @@ static PetscErrorCode Transit(const char *field, BogazGeometry geom, BogazCurren
 }
 
 /* The four perfect-pilot transits (50 and 200 m, both ways) with both autopilots. Asserted: lane
-   keeping for LOS-PID in all four and for the study's decider with the 50 m ships; the study's
-   decider takes the 200 m ships through without contact, but within about +-10 m of the lane
-   edge at Kandilli (vessel/README.md): completion asserted, the lane margin printed. */
+   keeping, completion through all stations without contact, and few fallbacks, for both
+   autopilots in all four; the lane margins are printed. */
 static PetscErrorCode LaneKeeping(const char *field, BogazGeometry geom, BogazCurrent cur)
 {
   ShipTransitResult r;
@@ -74,7 +81,7 @@ static PetscErrorCode LaneKeeping(const char *field, BogazGeometry geom, BogazCu
     for (int d = 0; d < 2; d++) {
       PetscCall(Transit(field, geom, cur, "los-pid", loas[l], d == 0, 1.0, 0, 2, &r));
       PetscCall(ShipTransitResultReset(&r));
-      PetscCall(Transit(field, geom, cur, "study", loas[l], d == 0, 1.0, 0, l == 0 ? 2 : 1, &r));
+      PetscCall(Transit(field, geom, cur, "study", loas[l], d == 0, 1.0, 0, 2, &r));
       PetscCall(ShipTransitResultReset(&r));
     }
   PetscFunctionReturn(0);
