@@ -232,20 +232,23 @@ static PetscErrorCode OutputMonitor(TS ts, PetscInt step, PetscReal t, Vec U, vo
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode SteadyMonitor(TS ts, PetscInt step, PetscReal t, Vec U, void *ctx)
+/* After each step: stop when the largest change of the state relative to its largest value falls
+   below the tolerance. A post-step function, not a monitor: TSStep resets a reason set before
+   it, so a monitor's request to stop was ignored and every march ran to its time limit. */
+static PetscErrorCode StopWhenSteady(TS ts)
 {
-  TSCtx    *c = (TSCtx *)ctx;
+  TSCtx    *c;
+  Vec       U;
   PetscReal d, n;
 
   PetscFunctionBegin;
-  (void)t;
-  if (step > 0) {
-    PetscCall(VecAXPY(c->prev, -1, U));
-    PetscCall(VecNorm(c->prev, NORM_INFINITY, &d));
-    PetscCall(VecNorm(U, NORM_INFINITY, &n));
-    c->change = d / PetscMax(n, PETSC_SMALL);
-    if (c->change < c->tol) PetscCall(TSSetConvergedReason(ts, TS_CONVERGED_USER));
-  }
+  PetscCall(TSGetApplicationContext(ts, &c));
+  PetscCall(TSGetSolution(ts, &U));
+  PetscCall(VecAXPY(c->prev, -1, U));
+  PetscCall(VecNorm(c->prev, NORM_INFINITY, &d));
+  PetscCall(VecNorm(U, NORM_INFINITY, &n));
+  c->change = d / PetscMax(n, PETSC_SMALL);
+  if (c->change < c->tol) PetscCall(TSSetConvergedReason(ts, TS_CONVERGED_USER));
   PetscCall(VecCopy(U, c->prev));
   PetscFunctionReturn(0);
 }
@@ -326,9 +329,11 @@ PetscErrorCode SweSolverMarchToSteady(SweSolver s, PetscReal dt, PetscReal tmax,
   s->nlu = 0;
   PetscCall(VecDuplicate(s->U, &c.prev));
   PetscCall(CreateTS(s, &c, dt, 0, tmax, &ts));
-  PetscCall(TSMonitorSet(ts, SteadyMonitor, &c, NULL));
+  PetscCall(TSSetApplicationContext(ts, &c));
+  PetscCall(TSSetPostStep(ts, StopWhenSteady));
   PetscCall(VecDuplicate(s->U, &X));
   PetscCall(VecCopy(s->U, X));
+  PetscCall(VecCopy(X, c.prev));
   PetscCall(TSSolve(ts, X));
   PetscCall(TSGetStepNumber(ts, steps));
   PetscCall(TSGetTime(ts, t));

@@ -124,6 +124,26 @@ static PetscErrorCode LinearDrag(void)
   }
   EXPECT(conv && eu < 1e-10 * U && ev < 1e-10 * U && ee < 1e-10, "linear drag channel: |u-U| %g |v| %g |eta-(1-x/L)| %g (U = %g m/s)", (double)eu, (double)ev, (double)ee, (double)U);
   PetscCall(PetscFree3(u, v, eta));
+  /* marching in time from rest reaches the same state and stops there, long before its limit
+     (the drag's e-folding time H/r is 1000 s) */
+  {
+    Vec       X;
+    PetscInt  steps, nlu;
+    PetscReal t, tmax = 30 * 86400.0;
+    PetscCall(SweSolverGetState(s, &X));
+    PetscCall(VecZeroEntries(X));
+    PetscCall(SweSolverMarchToSteady(s, 600, tmax, 1e-9, &steps, &t, &nlu));
+    PetscCall(Fields(s, mesh, &u, &v, &eta));
+    eu = ee = 0;
+    for (PetscInt i = 0; i < nv; i++) {
+      eu = PetscMax(eu, PetscAbsReal(u[i] - U));
+      ee = PetscMax(ee, PetscAbsReal(eta[i] - (1 - xy[2 * i] / L)));
+    }
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "march to steady: %" PetscInt_FMT " steps, %.0f s, |u-U| %.2e m/s, |eta-(1-x/L)| %.2e m\n", steps, (double)t, (double)eu, (double)ee));
+    EXPECT(t < 0.1 * tmax && steps > 10, "the march did not stop when steady: %" PetscInt_FMT " steps to %g s of %g s", steps, (double)t, (double)tmax);
+    EXPECT(eu < 1e-6 * U && ee < 1e-6, "marched state: |u-U| %g, |eta-(1-x/L)| %g", (double)eu, (double)ee);
+    PetscCall(PetscFree3(u, v, eta));
+  }
   PetscCall(SweSolverDestroy(&s));
   PetscCall(BogazMeshDestroy(&mesh));
   PetscFunctionReturn(0);
