@@ -8,6 +8,7 @@
 
 typedef struct {
   PetscReal  t, deta, wind, wind_from;
+  PetscReal  re, re_width; /* Reynolds number U W / nu of the region where it is largest, and that W */
   PetscReal *f; /* u, v, eta, north (nv each), u_edge, v_edge (ne each), flux (nst), peak, mean, share (nreg each) */
 } Level;
 
@@ -21,6 +22,7 @@ struct _p_SweScenarioWriter {
   PetscInt   *sn;
   char      **sname;
   PetscReal  *cl;
+  PetscReal  *rwidth; /* per region: water area / centreline length inside it, m */
   PetscBool   committed;
   PetscInt    nscen;
   char      (*scen)[64]; /* names committed so far */
@@ -96,6 +98,34 @@ PetscErrorCode SweScenarioWriterCreate(MPI_Comm comm, const char path[], BogazMe
   PetscCall(PetscMalloc1(2 * ncl + 1, &W->cl));
   PetscCall(PetscArraycpy(W->cl, cl, 2 * ncl));
   PetscCall(PetscMalloc1(4 * W->nv + 2 * W->ne + nst + 3 * W->nreg + 1, &W->last.f));
+  /* each region's mean width, the length of its Reynolds number: its area over the length of
+     centreline inside it (segments assigned by their midpoints) */
+  PetscCall(PetscCalloc1(W->nreg + 1, &W->rwidth));
+  if (W->nreg > 0) {
+    const PetscReal *xy;
+    const PetscInt  *tri;
+    PetscReal       *len;
+    BogazLocator     loc;
+    PetscInt         hint = -1;
+    PetscCall(BogazMeshGetNodes(mesh, &xy));
+    PetscCall(BogazMeshGetTriangles(mesh, &tri));
+    PetscCall(PetscCalloc1(W->nreg, &len));
+    for (PetscInt t = 0; t < nt; t++) {
+      const PetscReal *a = &xy[2 * tri[3 * t]], *b = &xy[2 * tri[3 * t + 1]], *c = &xy[2 * tri[3 * t + 2]];
+      if (treg[t] >= 0 && treg[t] < W->nreg) W->rwidth[treg[t]] += 0.5 * PetscAbsReal((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+    }
+    PetscCall(BogazLocatorCreate(mesh, &loc));
+    for (PetscInt k = 0; k + 1 < ncl; k++) {
+      PetscReal bary[3];
+      PetscInt  t = BogazLocatorFind(loc, 0.5 * (cl[2 * k] + cl[2 * k + 2]), 0.5 * (cl[2 * k + 1] + cl[2 * k + 3]), hint, bary);
+      if (t < 0) continue;
+      hint = t;
+      if (treg[t] >= 0 && treg[t] < W->nreg) len[treg[t]] += PetscSqrtReal(PetscSqr(cl[2 * k + 2] - cl[2 * k]) + PetscSqr(cl[2 * k + 3] - cl[2 * k + 1]));
+    }
+    PetscCall(BogazLocatorDestroy(&loc));
+    for (PetscInt r = 0; r < W->nreg; r++) W->rwidth[r] = len[r] > 0 ? W->rwidth[r] / len[r] : NAN;
+    PetscCall(PetscFree(len));
+  }
   *w = W;
   PetscFunctionReturn(0);
 }
@@ -117,6 +147,7 @@ PetscErrorCode SweScenarioWriterDestroy(SweScenarioWriter *w)
   }
   PetscCall(PetscFree3((*w)->sxy, (*w)->sn, (*w)->sname));
   PetscCall(PetscFree((*w)->cl));
+  PetscCall(PetscFree((*w)->rwidth));
   PetscCall(PetscFree((*w)->scen));
   PetscCall(LevelFree(&(*w)->last));
   for (PetscInt k = 0; k < (*w)->nlev; k++) PetscCall(LevelFree(&(*w)->lev[k]));
@@ -137,6 +168,11 @@ static PetscErrorCode Capture(SweScenarioWriter w, SweSolver s, Level *l)
   {
     PetscReal *peak = f + 4 * nv + 2 * ne + w->nst, *mean = peak + w->nreg, *share = mean + w->nreg;
     PetscCall(SweSolverComputeDiagnostics(s, w->ncl, w->cl, 1e-3, f + 3 * nv, peak, mean, share));
+    l->re = l->re_width = NAN;
+    for (PetscInt r = 0; r < w->nreg; r++) {
+      PetscReal re = peak[r] * w->rwidth[r] / s->par.nu;
+      if (re == re && !(re <= l->re)) l->re = re, l->re_width = w->rwidth[r];
+    }
   }
   l->deta      = s->eta_north - s->eta_south;
   l->wind      = s->wind_speed;
@@ -160,6 +196,11 @@ static PetscErrorCode WriteLevel(SweScenarioWriter w, hid_t g, const Level *l)
   PetscCall(BogazFieldWriteHDF5(w->mesh, g, "u_edge", BOGAZ_FIELD_EDGE, f + 4 * nv, "m/s"));
   PetscCall(BogazFieldWriteHDF5(w->mesh, g, "v_edge", BOGAZ_FIELD_EDGE, f + 4 * nv + ne, "m/s"));
   PetscCall(Table(g, "station_flux_m3s", "station", w->nst, f + 4 * nv + 2 * ne, "m3/s"));
+  if (l->re == l->re) {
+    PetscCall(BogazH5WriteAttrReal(g, "reynolds_number", l->re));
+    PetscCall(BogazH5WriteAttrReal(g, "reynolds_width_m", l->re_width));
+    PetscCall(BogazH5WriteAttrString(g, "reynolds_definition", "largest over the regions of peak surface speed x mean width (area / centreline length) / viscosity"));
+  }
   PetscCall(Table(g, "region_peak_speed_ms", "region", w->nreg, peak, "m/s"));
   PetscCall(Table(g, "region_mean_speed_ms", "region", w->nreg, peak + w->nreg, "m/s"));
   PetscCall(Table(g, "region_north_going_share", "region", w->nreg, peak + 2 * w->nreg, "1"));

@@ -59,6 +59,12 @@ with tempfile.TemporaryDirectory() as tmp:
                    f"the flux through every station reverses: {flux[0].min():.0f} -> {flux[-1].max():.0f} m^3/s")
             expect(np.median(share[-1]) > 0.5 and np.median(share[0]) < 0.2,
                    f"north-going share of the regions: median {np.median(share[0]):.2f} -> {np.median(share[-1]):.2f}")
+            a = st.attrs
+            re, w = float(a["reynolds_number"]), float(a["reynolds_width_m"])
+            peaks = st["region_peak_speed_ms"][...]
+            expect(500 < w < 3000 and min(abs(re * float(a["viscosity_m2s"]) / w - p) for p in peaks) <= 1e-12 * peaks.max() and re > 50,
+                   f"Reynolds number {re:.0f} = a region's peak speed x its mean width {w:.0f} m / viscosity")
+            expect(all("reynolds_number" in g[k].attrs for k in levels), "every transient level states its Reynolds number")
             expect(abs(float(g[levels[-1]].attrs["wind_speed_ms"]) - 15) < 1e-9 and abs(float(g[levels[-1]].attrs["delta_eta_m"]) + 0.15) < 1e-9,
                    "the last level carries the forcing of the last row")
     # a calm hold in the steady state: each step starts at the round-off floor of the residual
