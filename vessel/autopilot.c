@@ -394,6 +394,10 @@ static PetscErrorCode ProgramSolve(Ship ship, PetscReal n, const ShipState *st, 
           for (int j = 0; j < 3; j++) J[i][j] += r * sv[j] * w[j] * w[j] / ss;
         }
     }
+    /* a step on a fresh Jacobian that gains less than a fifth while the program presses against
+       the rudder limit or the bounds of T will not converge: stop now (a failed solve otherwise
+       runs to maxit, 4-5 simulations per iteration, and was most of the decider's cost) */
+    if (fresh && it >= 3 && Fn > 0.8 * Fold && (PetscAbsReal(g[0]) >= gmax || PetscAbsReal(g[1]) >= gmax || g[2] <= Tmin || g[2] >= Tmax)) break;
     if (Fn > 0.5 * Fold) have = PETSC_FALSE; /* slow progress: fresh differences next time */
     fresh = PETSC_FALSE;
   }
@@ -701,13 +705,18 @@ static PetscErrorCode StudyCommand(ShipAutopilot ap, BogazCurrent cur, PetscReal
     /* a re-plan keeps the destination of the manoeuvre under way while it is still at least
        keep_dest ahead (a destination that recedes with the ship lets every re-plan put the
        effort into the part of the program that is never sailed) */
-    if (!(replan && D->keep_dest > 0 && D->sdest - s >= D->keep_dest * L)) {
+    const PetscBool kept = (replan && D->keep_dest > 0 && D->sdest - s >= D->keep_dest * L) ? PETSC_TRUE : PETSC_FALSE;
+    if (!kept) {
       D->pdest[0] = pd[0];
       D->pdest[1] = pd[1];
       D->hdest    = hd;
       D->sdest    = sd;
     } else sd = D->sdest;
-    if (replan) PetscCall(PetscArraycpy(g, D->g, 3)); /* warm start: the program under way */
+    if (replan) {
+      /* warm start: the program under way; towards the same destination, its remaining duration */
+      PetscCall(PetscArraycpy(g, D->g, 3));
+      if (kept && D->g[2] - (st->t - D->t0) > 10.0) g[2] = D->g[2] - (st->t - D->t0);
+    }
     PetscCall(StudySolve(ap, D, n, st, cp, g, &dphi, &conv, &res));
     /* no program reaches this destination (in a bend, a large heading change over a short
        distance asks for more than the rudder gives): the pilot picks the next candidate
