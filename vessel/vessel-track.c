@@ -118,20 +118,24 @@ static PetscErrorCode Run(int argc, char **argv)
   spec.offset     = offset;
   PetscCall(ShipTransitRun(ship, ap, cur, route, geom, &spec, &r));
 
+  /* outputs through registered temporaries, renamed when complete, written together */
+  BogazToolHoldSignals();
   if (csv[0]) {
-    FILE *fp = fopen(csv, "w");
-    PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write %s", csv);
+    FILE *fp;
+    char  tmp[PETSC_MAX_PATH_LEN];
+    PetscCall(BogazFileCreateTemp(csv, tmp, sizeof(tmp), &fp));
     fprintf(fp, "t_s,x_m,y_m,heading_deg,stw_m_s,sog_m_s,rudder_deg,route_offset_m,rudder_order_deg\n");
     for (PetscInt i = 0; i < r.ntrack; i++) {
       const PetscReal *q = &r.track[9 * i];
       fprintf(fp, "%.1f,%.2f,%.2f,%.3f,%.3f,%.3f,%.3f,%.2f,%.3f\n", (double)q[0], (double)q[1], (double)q[2], (double)(fmod(q[3] / DEG + 720, 360)), (double)q[4], (double)q[5], (double)(q[6] / DEG), (double)q[7], (double)(q[8] / DEG));
     }
-    PetscCheck(fclose(fp) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot write %s", csv);
+    PetscCall(BogazFileCommit(&fp, tmp, csv));
   }
   if (gj[0]) {
-    FILE      *fp = fopen(gj, "w");
+    FILE      *fp;
+    char       tmp[PETSC_MAX_PATH_LEN];
     PetscReal *xy, *ll;
-    PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write %s", gj);
+    PetscCall(BogazFileCreateTemp(gj, tmp, sizeof(tmp), &fp));
     PetscCall(PetscMalloc2(2 * r.ntrack, &xy, 2 * r.ntrack, &ll));
     for (PetscInt i = 0; i < r.ntrack; i++) xy[2 * i] = r.track[9 * i + 1], xy[2 * i + 1] = r.track[9 * i + 2];
     PetscCall(BogazGeometryToLonLat(geom, r.ntrack, xy, ll));
@@ -139,8 +143,9 @@ static PetscErrorCode Run(int argc, char **argv)
     for (PetscInt i = 0; i < r.ntrack; i++) fprintf(fp, "%s[%.7f, %.7f]", i ? ", " : "", (double)ll[2 * i], (double)ll[2 * i + 1]);
     fprintf(fp, "]}}\n");
     PetscCall(PetscFree2(xy, ll));
-    PetscCheck(fclose(fp) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot write %s", gj);
+    PetscCall(BogazFileCommit(&fp, tmp, gj));
   }
+  BogazToolReleaseSignals();
   {
     const char *sname;
     PetscCall(BogazCurrentGetInfo(cur, &sname, NULL, NULL, NULL));

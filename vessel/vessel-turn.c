@@ -142,14 +142,15 @@ static PetscErrorCode Run(int argc, char **argv)
   PetscCall(ShipManoeuvreRun(ship, &spec, &res));
 
   if (track[0]) {
-    FILE *fp = fopen(track, "w");
-    PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write track file %s", track);
+    FILE *fp;
+    char  tmp[PETSC_MAX_PATH_LEN];
+    PetscCall(BogazFileCreateTemp(track, tmp, sizeof(tmp), &fp)); /* renamed over the track file when complete */
     fprintf(fp, "t_s,forward_m,starboard_m,heading_change_deg,rudder_deg,stw_m_s,sog_m_s\n");
     for (PetscInt i = 0; i < res.ntrack; i++) {
       const PetscReal *q = &res.track[7 * i];
       fprintf(fp, "%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,%.4f\n", (double)q[0], (double)q[1], (double)q[2], (double)(q[3] / DEG), (double)(q[4] / DEG), (double)q[5], (double)q[6]);
     }
-    PetscCheck(fclose(fp) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot write track file %s", track);
+    PetscCall(BogazFileCommit(&fp, tmp, track));
   }
 
   if (json) {
