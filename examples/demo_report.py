@@ -53,9 +53,9 @@ def main():
                   "The event of `data/bosphorus/orkoz-event.txt` on an 80 m mesh; the row \"mean state\" is the traffic "
                   "entering at 0 h, in the event's three calm hours: the mean state on that mesh.", text.strip(), ""]
     lines += [
-              "The ship runs use the LOS-PID autopilot with the pilot handling error ε; the study's "
-              "manoeuvre decider is selectable (`--autopilot study`) but does not yet keep a perfect pilot "
-              "in lane (see README). Expected accidents are IWRAP-style candidates × IALA causation factors."]
+              "The ship runs use the LOS-PID autopilot (the default) with the pilot errors ε and τ; the study's "
+              "manoeuvre decider is selectable (`--autopilot study`; see vessel/README.md for its lane keeping "
+              "and speed). Expected accidents are IWRAP-style candidates × IALA causation factors."]
     out = os.path.join(d, "REPORT.md")
     with open(out + ".tmp", "w") as f:
         f.write("\n".join(lines) + "\n")

@@ -128,7 +128,16 @@ def main():
     axes[0].set_xlabel("entry time since the event's start (h)")
     axes[0].set_ylabel("expected accidents per year (IWRAP-style, all types)")
     axes[0].set_title("the whole strait")
-    axes[0].legend(fontsize=8)
+    # the ships sailed that ram or ground: small beside the bends' failure-to-turn term, but the
+    # figure the current moves most
+    lam = np.array([float(s["totals"]["grounding"] or 0) for s in runs])
+    tw = axes[0].twinx()
+    tw.plot(te / 3600, lam, color="C3", marker="s", ls=":", label="ramming/grounding Λ of the ships sailed (right axis)")
+    tw.axhline(float(mean["totals"]["grounding"] or 0), color="C3", ls="--", lw=0.8)
+    tw.set_ylabel("ramming/grounding Λ (ships per year)", color="C3")
+    h1, l1 = axes[0].get_legend_handles_labels()
+    h2, l2 = tw.get_legend_handles_labels()
+    axes[0].legend(h1 + h2, l1 + l2, fontsize=8, loc="upper left", bbox_to_anchor=(0, -0.14))
     axes[0].grid(alpha=0.3)
     reg_acc = np.array([[float(r["accidents_total"]) if "accidents_total" in r else sum(float(r["accidents_per_year"][k] or 0) for k in KINDS)
                          for r in s["regions"]] for s in runs])
