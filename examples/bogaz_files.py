@@ -139,6 +139,20 @@ def read_summary(tool, path):
     return s
 
 
+KINDS = ["head_on", "overtaking", "failure_to_turn", "powered_grounding"]
+
+
+def accidents(r):
+    """Expected accidents per year of all types, and their 95 % interval ((nan, nan) where the
+    method gives none), of a region or of the totals of a traffic-risk summary; summaries written
+    before accidents_total existed are summed over the types."""
+    x = r.get("accidents_total")
+    if x is None:
+        x = sum(float(r["accidents_per_year"][k] or 0) for k in KINDS)
+    ci = r.get("accidents_total_interval") or [None, None]
+    return float(x), tuple(float("nan") if c is None else float(c) for c in ci)
+
+
 def save(fig, out):
     tmp = out + ".tmp.png"
     fig.savefig(tmp, dpi=150)

@@ -10,20 +10,12 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import bogaz_files as bf  # noqa: E402
 
 TOOL = "compare_risk"
-KINDS = ["head_on", "overtaking", "failure_to_turn", "powered_grounding"]
 
 
 def num(x):
     return float("nan") if x is None else float(x)
 
 
-def acc_total(r):
-    """Expected accidents per year of a region (all types) and its interval (nan where none)."""
-    x = r.get("accidents_total")
-    if x is None:
-        x = sum(num(r["accidents_per_year"][k]) for k in KINDS)
-    ci = r.get("accidents_total_interval") or [None, None]
-    return num(x), (num(ci[0]), num(ci[1]))
 
 
 def main():
@@ -49,7 +41,7 @@ def main():
             d = f"{s['delta_eta_m']:+.2f}"
             row[f"collision {d}"] = num(r["collision"])
             row[f"grounding {d}"] = num(r["grounding"])
-            row[f"accidents {d}"], ci = acc_total(r)
+            row[f"accidents {d}"], ci = bf.accidents(r)
             row[f"collision {d} lo"], row[f"collision {d} hi"] = (num(x) for x in (r.get("collision_interval") or [None, None]))
             row[f"grounding {d} lo"], row[f"grounding {d} hi"] = (num(x) for x in (r.get("grounding_interval") or [None, None]))
             row[f"accidents {d} lo"], row[f"accidents {d} hi"] = ci
@@ -64,7 +56,7 @@ def main():
     # rankings by expected accidents per year
     ranks = {}
     for s in runs:
-        acc = [sum(num(r["accidents_per_year"][k]) for k in KINDS) for r in s["regions"]]
+        acc = [bf.accidents(r)[0] for r in s["regions"]]
         order = sorted(range(len(acc)), key=lambda k: -acc[k])
         ranks[s["delta_eta_m"]] = {k: order.index(k) + 1 for k in range(len(acc))}
     lines = ["| region | " + " | ".join(f"Δη {d:+.2f} m: accidents/yr (rank)" for d in detas) + " |",

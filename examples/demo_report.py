@@ -31,7 +31,6 @@ def main():
                   "## Current scenarios (swe-solve)", "",
                   "| Δη (m) | Newton iterations | flux (m³/s, + southward) | peak speed (m/s) | north-going share of the water (%) |",
                   "|---|---|---|---|---|"]
-        area = None
         for de, g in bf.scenario_list(TOOL, scen):
             s = f["scenarios"][g]
             u, v = s["u"][...], s["v"][...]

@@ -24,17 +24,13 @@ import plot_currents  # noqa: E402
 
 TOOL = "orkoz_event"
 YEAR_S = 365.25 * 86400
-KINDS = ["head_on", "overtaking", "failure_to_turn", "powered_grounding"]
+KINDS = bf.KINDS
 
 
 def total(s):
     """Expected accidents per year (all types) of a summary and its interval (None if none)."""
-    t = s.get("totals", {})
-    acc = t.get("accidents_total")
-    if acc is None:
-        acc = sum(float(t["accidents_per_year"][k] or 0) for k in KINDS)
-    ci = t.get("accidents_total_interval") or [None, None]
-    return float(acc), (None if ci[0] is None else (float(ci[0]), float(ci[1])))
+    acc, ci = bf.accidents(s["totals"])
+    return acc, (None if ci[0] != ci[0] else ci)
 
 
 def main():
@@ -139,10 +135,8 @@ def main():
     h2, l2 = tw.get_legend_handles_labels()
     axes[0].legend(h1 + h2, l1 + l2, fontsize=8, loc="upper left", bbox_to_anchor=(0, -0.14))
     axes[0].grid(alpha=0.3)
-    reg_acc = np.array([[float(r["accidents_total"]) if "accidents_total" in r else sum(float(r["accidents_per_year"][k] or 0) for k in KINDS)
-                         for r in s["regions"]] for s in runs])
-    reg_mean = np.array([float(r["accidents_total"]) if "accidents_total" in r else sum(float(r["accidents_per_year"][k] or 0) for k in KINDS)
-                         for r in mean["regions"]])
+    reg_acc = np.array([[bf.accidents(r)[0] for r in s["regions"]] for s in runs])
+    reg_mean = np.array([bf.accidents(r)[0] for r in mean["regions"]])
     ratio = np.where(reg_mean > 0, reg_acc / np.where(reg_mean > 0, reg_mean, 1), np.nan)
     im = axes[1].imshow(ratio.T, aspect="auto", cmap="RdBu_r", vmin=0, vmax=2, origin="lower")
     axes[1].set_xticks(range(len(te)), [f"{t / 3600:.1f}" for t in te])
