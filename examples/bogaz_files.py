@@ -27,19 +27,26 @@ def text(v):
     return v.decode("utf-8", "replace") if isinstance(v, bytes) else str(v)
 
 
-def read_scenario(tool, path, delta_eta=None, name=None, time=None):
-    """Mesh arrays and one scenario (by delta eta in m, or by group name). A transient scenario
-    needs `time` (s): its output level nearest that time is read, and sc["time_s"] says which."""
-    np, h5py, _ = modules(tool)
+def open_scenario(tool, path):
+    """A scenario file of swe-solve, open for reading, or a clear error naming what it is not."""
+    _, h5py, _ = modules(tool)
     if not os.path.exists(path):
         fail(tool, f"{path} does not exist")
     try:
         f = h5py.File(path, "r")
     except OSError as e:
         fail(tool, f"{path} is not a readable HDF5 file ({e})")
-    with f:
-        if text(f.attrs.get("bogaz_format", "")) != "bogaz-scenario":
-            fail(tool, f"{path} is not a bogaz scenario file (bogaz_format attribute)")
+    if text(f.attrs.get("bogaz_format", "")) != "bogaz-scenario":
+        f.close()
+        fail(tool, f"{path} is not a bogaz scenario file (bogaz_format attribute)")
+    return f
+
+
+def read_scenario(tool, path, delta_eta=None, name=None, time=None):
+    """Mesh arrays and one scenario (by delta eta in m, or by group name). A transient scenario
+    needs `time` (s): its output level nearest that time is read, and sc["time_s"] says which."""
+    np, h5py, _ = modules(tool)
+    with open_scenario(tool, path) as f:
         m = f["mesh"]
         mesh = {k: m[k][...] for k in ("nodes", "triangles", "boundary_edges", "boundary_tags")}
         if "triangle_region" in m:
@@ -89,15 +96,7 @@ def read_event(tool, path, name=None):
     time_s, delta_eta_m, wind_speed_ms, wind_from_deg, station_flux_m3s (levels x stations) and
     region_north_going_share (levels x regions); region names from the mesh."""
     np, h5py, _ = modules(tool)
-    if not os.path.exists(path):
-        fail(tool, f"{path} does not exist")
-    try:
-        f = h5py.File(path, "r")
-    except OSError as e:
-        fail(tool, f"{path} is not a readable HDF5 file ({e})")
-    with f:
-        if text(f.attrs.get("bogaz_format", "")) != "bogaz-scenario":
-            fail(tool, f"{path} is not a bogaz scenario file (bogaz_format attribute)")
+    with open_scenario(tool, path) as f:
         groups = f["scenarios"]
         events = [g for g in groups if text(groups[g].attrs.get("kind", "")) == "transient"]
         if name is None:
