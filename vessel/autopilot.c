@@ -287,7 +287,7 @@ static PetscErrorCode TurningGain(Ship ship, PetscReal *Kp)
    reduce the residual by half; a re-plan from a warm start then costs 2 simulations instead
    of 5 or more. */
 static PetscErrorCode ProgramSolve(Ship ship, PetscReal n, const ShipState *st, const PetscReal current[2], PetscReal dRx, PetscReal dRy, PetscReal dphi,
-                                   PetscReal dt, PetscReal g[3], PetscReal Jio[9], PetscBool *jvalid, PetscBool *converged, PetscInt *its, PetscReal *residual)
+                                   PetscReal dt, PetscReal accept, PetscReal g[3], PetscReal Jio[9], PetscBool *jvalid, PetscBool *converged, PetscInt *its, PetscReal *residual)
 {
   BogazCurrent    cur;
   const PetscReal L = ship->model.p.L, gmax = ship->model.p.rudder_max, tol = 1e-2;
@@ -329,7 +329,7 @@ static PetscErrorCode ProgramSolve(Ship ship, PetscReal n, const ShipState *st, 
     F[0] = (e[0] - dRx) / L, F[1] = (e[1] - dRy) / L, F[2] = e[2] - dphi;
     Fn   = PetscSqrtReal(F[0] * F[0] + F[1] * F[1] + F[2] * F[2]);
   }
-  while (Fn > tol && it < maxit) {
+  while (Fn > tol && it < maxit && !(it == 0 && Fn <= accept)) {
     PetscReal h[3] = {0.5 * DEG, 0.5 * DEG, 1.0}, dg[3], det, lam = 1, Fold = Fn, Fprev[3] = {F[0], F[1], F[2]}, gprev[3] = {g[0], g[1], g[2]};
     PetscBool ok = PETSC_FALSE;
     it++;
@@ -407,7 +407,7 @@ static PetscErrorCode ProgramSolve(Ship ship, PetscReal n, const ShipState *st, 
     if (have)
       for (int i = 0; i < 9; i++) Jio[i] = J[i / 3][i % 3];
   }
-  *converged = Fn <= tol ? PETSC_TRUE : PETSC_FALSE;
+  *converged = (Fn <= tol || (it == 0 && Fn <= accept)) ? PETSC_TRUE : PETSC_FALSE;
   if (its) *its = it;
   if (residual) *residual = Fn;
   if (damped && its) *its = -it; /* a negative count tells the caller that steps were damped */
@@ -420,7 +420,7 @@ PetscErrorCode ShipRudderProgramSolve(Ship ship, PetscReal n, const ShipState *s
   PetscFunctionBegin;
   /* the look-ahead simulations run RK4 at the ship's own step, also with the adaptive
      integrator, so that sailing the program reproduces what Newton solved for */
-  PetscCall(ProgramSolve(ship, n, st, current, dRx, dRy, dphi, ship->dt_used, g, NULL, NULL, converged, its, residual));
+  PetscCall(ProgramSolve(ship, n, st, current, dRx, dRy, dphi, ship->dt_used, 0, g, NULL, NULL, converged, its, residual));
   PetscFunctionReturn(0);
 }
 
@@ -536,6 +536,8 @@ typedef struct {
   PetscBool have_hold;
   PetscReal pdest[2], hdest; /* destination point of the manoeuvre under way and the route heading there */
   PetscReal replan;          /* re-planning interval during a manoeuvre, s (0: never) */
+  PetscReal replan_max, interval; /* longest re-planning interval, and the one in use, s */
+  PetscReal accept;          /* a re-plan keeps the program under way while it misses by at most this (residual norm) */
   PetscReal J[9];            /* Jacobian of the last solve, carried to the next (Broyden) */
   PetscBool jvalid;
   PetscReal turn_max;        /* largest route heading change between the ship and its destination, rad */
@@ -591,9 +593,11 @@ static PetscReal DestinationDistance(ShipAutopilot ap, StudyData *D, PetscReal s
   return PetscMin(dist, len - s);
 }
 
-/* Solve the program from st towards the stored destination; warm start in g. */
-static PetscErrorCode StudySolve(ShipAutopilot ap, StudyData *D, PetscReal n, const ShipState *st, const PetscReal cp[2], PetscReal g[3],
-                                 PetscReal *dphi, PetscBool *conv, PetscReal *res)
+/* Solve the program from st towards the stored destination; warm start in g. keep: g is the
+   program under way, which is kept as it is while it misses the destination by at most
+   D->accept (a pilot does not correct a plan that still serves). */
+static PetscErrorCode StudySolve(ShipAutopilot ap, StudyData *D, PetscReal n, const ShipState *st, const PetscReal cp[2], PetscBool keep, PetscReal g[3],
+                                 PetscReal *dphi, PetscBool *conv, PetscReal *res, PetscBool *held)
 {
   Ship      ship = ap->ship;
   PetscReal dx = D->pdest[0] - st->x, dy = D->pdest[1] - st->y, sp = PetscSinReal(st->psi), cq = PetscCosReal(st->psi);
@@ -606,12 +610,14 @@ static PetscErrorCode StudySolve(ShipAutopilot ap, StudyData *D, PetscReal n, co
   /* a program that is re-planned within seconds is simulated at twice the ship's step (at most
      4 s, 0.2 L/U): RK4 there moves a 35 deg turn's indices by 0.1 %, 1 m in 800 m, well inside
      the 1 % of L to which Newton meets the constraints */
-  PetscCall(ProgramSolve(ship, n, st, cp, dRx, dRy, *dphi, D->replan > 0 ? PetscMin(4.0, 2 * ship->dt_used) : ship->dt_used, g, D->J, &D->jvalid, conv, &its, res));
+  PetscCall(ProgramSolve(ship, n, st, cp, dRx, dRy, *dphi, D->replan > 0 ? PetscMin(4.0, 2 * ship->dt_used) : ship->dt_used, keep ? D->accept : 0, g, D->J, &D->jvalid, conv, &its, res));
   if (its < 0) {
     ap->stats.newton_damped++;
     its = -its;
   }
   ap->stats.newton_iterations += its;
+  *held = (keep && *conv && its == 0) ? PETSC_TRUE : PETSC_FALSE;
+  if (*held) ap->stats.kept++;
   PetscCall(PetscInfo(NULL, "t = %.1f s: program to (%.0f, %.0f) m, %.1f deg: gamma %.1f, %.1f deg, T %.1f s, %s in %d its, residual %.3g\n", (double)st->t, (double)dRx, (double)dRy, (double)(*dphi / DEG), (double)(g[0] / DEG), (double)(g[1] / DEG), (double)g[2], *conv ? "converged" : "FAILED", (int)its, (double)*res));
   PetscFunctionReturn(0);
 }
@@ -701,7 +707,7 @@ static PetscErrorCode StudyCommand(ShipAutopilot ap, BogazCurrent cur, PetscReal
   }
   {
     PetscReal g[3] = {0, 0, 0}, res, dphi;
-    PetscBool conv;
+    PetscBool conv, held = PETSC_FALSE;
     /* a re-plan keeps the destination of the manoeuvre under way while it is still at least
        keep_dest ahead (a destination that recedes with the ship lets every re-plan put the
        effort into the part of the program that is never sailed) */
@@ -712,12 +718,15 @@ static PetscErrorCode StudyCommand(ShipAutopilot ap, BogazCurrent cur, PetscReal
       D->hdest    = hd;
       D->sdest    = sd;
     } else sd = D->sdest;
-    if (replan) {
-      /* warm start: the program under way; towards the same destination, its remaining duration */
+    if (kept) {
+      /* warm start: the program under way with its remaining duration. A re-plan towards a new
+         destination starts from the built-in guess instead: the program under way, sailed again
+         from here, turns the ship a second time: its residual was 1.9 against the guess's 0.25
+         (medians over the Bosphorus transits of bench_vessel) */
       PetscCall(PetscArraycpy(g, D->g, 3));
-      if (kept && D->g[2] - (st->t - D->t0) > 10.0) g[2] = D->g[2] - (st->t - D->t0);
+      if (D->g[2] - (st->t - D->t0) > 10.0) g[2] = D->g[2] - (st->t - D->t0);
     }
-    PetscCall(StudySolve(ap, D, n, st, cp, g, &dphi, &conv, &res));
+    PetscCall(StudySolve(ap, D, n, st, cp, kept, g, &dphi, &conv, &res, &held));
     /* no program reaches this destination (in a bend, a large heading change over a short
        distance asks for more than the rudder gives): the pilot picks the next candidate
        destination points further along the route before giving up */
@@ -726,7 +735,7 @@ static PetscErrorCode StudyCommand(ShipAutopilot ap, BogazCurrent cur, PetscReal
       D->sdest = sd + k * D->dcand;
       g[0] = g[1] = g[2] = 0;
       D->jvalid = PETSC_FALSE;
-      PetscCall(StudySolve(ap, D, n, st, cp, g, &dphi, &conv, &res));
+      PetscCall(StudySolve(ap, D, n, st, cp, PETSC_FALSE, g, &dphi, &conv, &res, &held));
       ap->stats.retargets++;
     }
     if (replan) ap->stats.replans++;
@@ -734,7 +743,10 @@ static PetscErrorCode StudyCommand(ShipAutopilot ap, BogazCurrent cur, PetscReal
     if (conv) {
       D->mode     = 1;
       D->t0       = st->t;
-      D->t_replan = st->t + D->replan;
+      /* a program that still serves is checked again after twice the interval, up to
+         replan_max; any correction brings the interval back to replan */
+      D->interval = held ? PetscMin(2 * D->interval, D->replan_max) : D->replan;
+      D->t_replan = st->t + D->interval;
       D->psi_hold = st->psi + dphi;
       PetscCall(PetscArraycpy(D->g, g, 3));
       ap->stats.max_residual = PetscMax(ap->stats.max_residual, res);
@@ -771,13 +783,21 @@ PetscErrorCode ShipAutopilotCreate_Study(ShipAutopilot ap)
   D->ncand    = 4;
   D->keep_dest = 2;
   D->dcand    = 0.5;
+  D->accept   = 0.03;
+  D->replan_max = 20;
   PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "The study's manoeuvre decider", "ShipAutopilot");
   PetscCall(PetscOptionsReal("-ap_replan", "Re-planning interval of a manoeuvre under way (s; 0: never)", "ShipAutopilot", D->replan, &D->replan, NULL));
+  PetscCall(PetscOptionsReal("-ap_replan_max", "Longest re-planning interval, reached by doubling while the program under way still serves (s)", "ShipAutopilot", D->replan_max, &D->replan_max, NULL));
+  PetscCall(PetscOptionsReal("-ap_replan_accept", "A re-plan keeps the program under way while its predicted miss is at most this (fraction of L, rad)", "ShipAutopilot", D->accept, &D->accept, NULL));
   PetscCall(PetscOptionsInt("-ap_candidates", "Further destination candidates tried when no program reaches the first", "ShipAutopilot", D->ncand, &D->ncand, NULL));
   PetscCall(PetscOptionsReal("-ap_candidate_step", "Spacing of the candidates along the route (in ship lengths)", "ShipAutopilot", D->dcand, &D->dcand, NULL));
   PetscCall(PetscOptionsReal("-ap_keep_dest", "Re-plans keep the destination while it is this many ship lengths ahead (0: recede)", "ShipAutopilot", D->keep_dest, &D->keep_dest, NULL));
   PetscCall(PetscOptionsReal("-ap_turn_max", "Largest route heading change between ship and destination (deg)", "ShipAutopilot", D->turn_max, &D->turn_max, NULL));
   PetscOptionsEnd();
+  PetscCheck(!PetscIsInfOrNanReal(D->accept) && D->accept >= 0 && D->accept < 1, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "-ap_replan_accept %g must lie in [0, 1)", (double)D->accept);
+  PetscCheck(!PetscIsInfOrNanReal(D->replan_max) && !PetscIsInfOrNanReal(D->replan) && D->replan >= 0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "-ap_replan %g and -ap_replan_max %g must be finite and >= 0", (double)D->replan, (double)D->replan_max);
+  D->replan_max = PetscMax(D->replan_max, D->replan);
+  D->interval   = D->replan;
   D->turn_max *= DEG;
   D->dcand *= ap->ship->model.p.L;
   ap->data         = D;

@@ -261,6 +261,7 @@ typedef struct {
   PetscInt newton_damped;     /* solves that needed step damping */
   PetscInt fallbacks;         /* Newton failures handed to the conventional controller */
   PetscInt replans;           /* programs solved again during a manoeuvre under way */
+  PetscInt kept;              /* of those, programs kept as they were (their predicted miss was small) */
   PetscInt retargets;         /* solves towards a further candidate destination after a failure */
   PetscReal max_residual;     /* largest final residual of a converged solve (non-dimensional) */
 } ShipAutopilotStats;

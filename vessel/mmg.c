@@ -18,14 +18,17 @@ PetscReal ShipGammaR_Kernel(const ShipCoefficients *c, PetscReal betaR)
   return betaR < 0 ? c->gammaR_minus : c->gammaR_plus;
 }
 
-/* Normal-force coefficient of the rudder: f_alpha sin(alpha) up to the stall angle; beyond it the
-   lift breaks down, modelled as a linear fall to half the stall value at 90 deg. */
-static inline PetscReal RudderLift(PetscReal alpha, PetscReal stall, PetscReal sin_stall)
+/* Normal-force coefficient of the rudder at the effective angle alpha, given by its sine and
+   cosine (|alpha| < pi): f_alpha sin(alpha) up to the stall angle; beyond it the lift breaks
+   down, modelled as a linear fall to half the stall value at 90 deg. The angle itself (an atan2)
+   is only needed beyond the stall. */
+static inline PetscReal RudderLift(PetscReal sa, PetscReal ca, const ShipModel *M)
 {
-  PetscReal a = PetscAbsReal(alpha), s;
-  if (a <= stall) return PetscSinReal(alpha);
-  s = sin_stall * (1 - 0.5 * PetscMin(1.0, (a - stall) / (0.5 * PETSC_PI - stall)));
-  return alpha > 0 ? s : -s;
+  PetscReal a, s;
+  if (ca >= M->cos_stall) return sa;
+  a = PetscAbsReal(PetscAtan2Real(sa, ca));
+  s = M->sin_stall * (1 - 0.5 * PetscMin(1.0, (a - M->p.rudder_stall) / (0.5 * PETSC_PI - M->p.rudder_stall)));
+  return sa > 0 ? s : -s;
 }
 
 void ShipModelSetUpConstants_Private(ShipModel *M)
@@ -37,6 +40,7 @@ void ShipModelSetUpConstants_Private(ShipModel *M)
   M->kR        = 0.5 * M->rho * M->p.AR * M->c.falpha;
   M->kN        = (M->c.xR + M->c.aH * M->c.xH) * M->p.L;
   M->sin_stall = PetscSinReal(M->p.rudder_stall);
+  M->cos_stall = PetscCosReal(M->p.rudder_stall);
 }
 
 void ShipForces_Kernel(const ShipModel *M, PetscReal ur, PetscReal vr, PetscReal rr, PetscReal delta, PetscReal n,
@@ -45,7 +49,7 @@ void ShipForces_Kernel(const ShipModel *M, PetscReal ur, PetscReal vr, PetscReal
   const ShipCoefficients *c = &M->c;
   const PetscReal         L = M->p.L, DP = M->p.DP;
   PetscReal               U2 = ur * ur + vr * vr, U = PetscSqrtReal(U2), Un, vp, rp, q, XH, YH, NH, sd, cd;
-  PetscReal               beta, betaP, wf, uP, JP, KT, XP, betaR, gR, vR, s, uR, alphaR, FN, XR, YR, NR;
+  PetscReal               beta, betaP, wf, uP, JP, KT, XP, betaR, gR, vR, s, uR, VR, ca, sa, FN, XR, YR, NR;
 
   /* non-dimensionalisation speed, floored at 0.1 m/s so that a ship at rest stays regular */
   Un   = PetscMax(U, 0.1);
@@ -74,10 +78,15 @@ void ShipForces_Kernel(const ShipModel *M, PetscReal ur, PetscReal vr, PetscReal
   vR     = Un * gR * betaR;
   s      = PetscSqrtReal(PetscMax(uP * uP + M->kS * KT * n * n, 0.0));
   uR     = c->eps * PetscSqrtReal(M->eta * PetscSqr(uP + c->kappa * (s - uP)) + (1 - M->eta) * uP * uP);
-  alphaR = delta - PetscAtan2Real(vR, uR);
-  FN     = M->kR * (uR * uR + vR * vR) * RudderLift(alphaR, M->p.rudder_stall, M->sin_stall);
   sd     = PetscSinReal(delta);
   cd     = PetscCosReal(delta);
+  /* alpha_R = delta - atan2(v_R, u_R), through its sine and cosine (u_R >= 0) */
+  VR = PetscSqrtReal(uR * uR + vR * vR);
+  if (VR > 0) {
+    sa = sd * (uR / VR) - cd * (vR / VR);
+    ca = cd * (uR / VR) + sd * (vR / VR);
+  } else sa = sd, ca = cd;
+  FN = M->kR * VR * VR * RudderLift(sa, ca, M);
   XR     = -(1 - c->tR) * FN * sd;
   YR     = -(1 + c->aH) * FN * cd;
   NR     = -M->kN * FN * cd;
@@ -101,7 +110,7 @@ void ShipForces_Kernel(const ShipModel *M, PetscReal ur, PetscReal vr, PetscReal
     det->gammaR = gR;
     det->uR     = uR;
     det->vR     = vR;
-    det->alphaR = alphaR;
+    det->alphaR = PetscAtan2Real(sa, ca);
     det->FN     = FN;
   }
 }

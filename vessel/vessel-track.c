@@ -162,7 +162,7 @@ static PetscErrorCode Run(int argc, char **argv)
       printf("\"event\": {\"type\": \"%s\", \"point\": \"%s\", ", ShipEventTypes[r.event.type], r.event.point == 0 ? "bow" : (r.event.point == 1 ? "midship" : "stern"));
       JNum(stdout, "t_s", r.event.t, ", "), JNum(stdout, "x_m", r.event.x, ", "), JNum(stdout, "y_m", r.event.y, ", "), JNum(stdout, "wall_m", r.event.wall_m, ", "), JNum(stdout, "depth_m", r.event.depth_m, "},\n  ");
     } else printf("\"event\": null,\n  ");
-    printf("\"autopilot_stats\": {\"manoeuvres\": %" PetscInt_FMT ", \"newton_iterations\": %" PetscInt_FMT ", \"newton_damped\": %" PetscInt_FMT ", \"fallbacks\": %" PetscInt_FMT ", \"replans\": %" PetscInt_FMT ", \"retargets\": %" PetscInt_FMT "},\n", r.stats.manoeuvres, r.stats.newton_iterations, r.stats.newton_damped, r.stats.fallbacks, r.stats.replans, r.stats.retargets);
+    printf("\"autopilot_stats\": {\"manoeuvres\": %" PetscInt_FMT ", \"newton_iterations\": %" PetscInt_FMT ", \"newton_damped\": %" PetscInt_FMT ", \"fallbacks\": %" PetscInt_FMT ", \"replans\": %" PetscInt_FMT ", \"kept\": %" PetscInt_FMT ", \"retargets\": %" PetscInt_FMT "},\n", r.stats.manoeuvres, r.stats.newton_iterations, r.stats.newton_damped, r.stats.fallbacks, r.stats.replans, r.stats.kept, r.stats.retargets);
     for (int k = 0; k < 2; k++) {
       PetscInt      nl = k ? r.ncheck : r.nstation;
       ShipCrossing *cr = k ? r.check : r.station;

@@ -25,6 +25,7 @@ typedef struct {
   PetscReal        kR;                 /* 1/2 rho A_R f_alpha */
   PetscReal        kN;                 /* (x'_R + a_H x'_H) L */
   PetscReal        sin_stall;          /* sin of the stall angle */
+  PetscReal        cos_stall;          /* and its cosine */
 } ShipModel;
 
 /* Fill the constant factors of the force kernel from p, c and rho. */

@@ -77,6 +77,7 @@ static PetscErrorCode Run(void)
       PetscReal         dur  = 0;
       PetscBool         done = PETSC_FALSE;
       PetscInt64        r0, r1;
+      ShipAutopilotStats stats;
       PetscCall(ShipRouteCreate(line->n, line->xy, &route));
       PetscCall(ShipGetRHSCount(ship, &r0));
       for (int run = 0; run < 3; run++) {
@@ -93,11 +94,14 @@ static PetscErrorCode Run(void)
         best = PetscMin(best, wall);
         dur  = r.duration;
         done = r.completed;
+        stats = r.stats;
         PetscCall(ShipTransitResultReset(&r));
         PetscCall(ShipAutopilotDestroy(&ap));
       }
       PetscCall(ShipGetRHSCount(ship, &r1));
       PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s transit with %-7s: %.3g ship-seconds per second of one core (%.0f s simulated in %.4f s, %s, %.1f RHS per ship-second with the autopilot's look-ahead)\n", dir ? "northbound" : "southbound", k ? "los-pid" : "study", dur / best, (double)dur, best, done ? "completed" : "stopped", (double)(r1 - r0) / (3 * dur)));
+      if (!k)
+        PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  decider: %" PetscInt_FMT " manoeuvres, %" PetscInt_FMT " re-plans (%" PetscInt_FMT " kept the program), %" PetscInt_FMT " retargets, %" PetscInt_FMT " fallbacks, %" PetscInt_FMT " Newton iterations\n", stats.manoeuvres, stats.replans, stats.kept, stats.retargets, stats.fallbacks, stats.newton_iterations));
       PetscCall(ShipRouteDestroy(&route));
     }
   }
