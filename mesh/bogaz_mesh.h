@@ -67,6 +67,9 @@ typedef struct _p_BogazGeometry *BogazGeometry;
    a missing or malformed file is an error naming the file and the problem. Collective. */
 PetscErrorCode BogazGeometryLoad(MPI_Comm comm, const char *folder, BogazGeometry *geom);
 PetscErrorCode BogazGeometryDestroy(BogazGeometry *geom);
+/* A number unique to this geometry within the process (never reused, 0 for NULL), so that
+   data derived from it can be cached and recognised. */
+PetscInt64 BogazGeometrySerial(BogazGeometry geom);
 /* Borrowed views; valid until the geometry is destroyed. */
 PetscErrorCode BogazGeometryGetWater(BogazGeometry geom, const BogazPolygon **water);
 PetscErrorCode BogazGeometryGetStations(BogazGeometry geom, PetscInt *n, const BogazLine **stations);

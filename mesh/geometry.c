@@ -8,8 +8,11 @@
 #include <stdio.h>
 #include <string.h>
 
+static PetscInt64 GeometrySerial = 0;
+
 struct _p_BogazGeometry {
   MPI_Comm      comm;
+  PetscInt64    serial; /* unique within the process, for caches of derived data */
   char          folder[PETSC_MAX_PATH_LEN];
   char          name[128];
   char          crs[64];
@@ -586,7 +589,8 @@ PetscErrorCode BogazGeometryLoad(MPI_Comm comm, const char *folder, BogazGeometr
   PetscCall(PetscTestDirectory(folder, 'r', &isdir));
   PetscCheck(isdir, comm, PETSC_ERR_FILE_OPEN, "geometry folder %s does not exist or is not readable", folder);
   PetscCall(PetscNew(&G));
-  G->comm = comm;
+  G->comm   = comm;
+  G->serial = ++GeometrySerial;
   PetscCall(PetscStrncpy(G->folder, folder, sizeof(G->folder)));
   G->pjctx = proj_context_create();
   PetscCheck(G->pjctx, comm, PETSC_ERR_LIB, "cannot create a PROJ context");
@@ -605,6 +609,11 @@ PetscErrorCode BogazGeometryLoad(MPI_Comm comm, const char *folder, BogazGeometr
   for (PetscInt i = 0; i < G->ncheck; i++) PetscCheck(G->check[i].region >= 0 && G->check[i].region < G->nregion, comm, PETSC_ERR_FILE_UNEXPECTED, "checklines.geojson: feature %" PetscInt_FMT " has region %" PetscInt_FMT ", outside 0..%" PetscInt_FMT, i, G->check[i].region, G->nregion - 1);
   PetscCall(ReadBathymetry(G));
   PetscFunctionReturn(0);
+}
+
+PetscInt64 BogazGeometrySerial(BogazGeometry geom)
+{
+  return geom ? geom->serial : 0;
 }
 
 PetscErrorCode BogazGeometryDestroy(BogazGeometry *geom)

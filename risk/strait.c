@@ -210,9 +210,11 @@ static PetscErrorCode Run(void *ctx, PetscInt dir, PetscInt r, PetscReal loa, Pe
   spec.northbound = (PetscBool)(dir == RISK_NORTH);
   spec.offset     = off;
   spec.s_start    = s0;
-  spec.s_end      = s1 + 150; /* past the exit station, so that its crossing is recorded */
+  spec.s_end      = s1 + 150; /* past the exit station, so that its crossing is recorded, */
+  spec.stop_station = dir == RISK_NORTH ? r + 1 : r; /* and the run ends as soon as it is */
   spec.speed      = R->speed[dir];
   spec.dt_out     = 10;
+  spec.clearance_floor = 0; /* the runs' closest approach to the shore is not used */
   /* a ship that has not reached the exit station in three times the nominal time (plus ten
      minutes) is not making way: the run ends there and counts as a casualty */
   spec.tmax       = 3 * (s1 - s0 + 150) / R->speed[dir] + 600;

@@ -607,10 +607,10 @@ static PetscErrorCode StudySolve(ShipAutopilot ap, StudyData *D, PetscReal n, co
   PetscFunctionBegin;
   Uw    = PetscMax(PetscSqrtReal(PetscSqr(st->u - cp[0] * sp - cp[1] * cq) + PetscSqr(st->v - cp[0] * cq + cp[1] * sp)), 0.5);
   *dphi = ShipWrapAngle(CrabbedHeading(D->hdest, cp, Uw) - st->psi);
-  /* a program that is re-planned within seconds is simulated at twice the ship's step (at most
-     4 s, 0.2 L/U): RK4 there moves a 35 deg turn's indices by 0.1 %, 1 m in 800 m, well inside
-     the 1 % of L to which Newton meets the constraints */
-  PetscCall(ProgramSolve(ship, n, st, cp, dRx, dRy, *dphi, D->replan > 0 ? PetscMin(4.0, 2 * ship->dt_used) : ship->dt_used, keep ? D->accept : 0, g, D->J, &D->jvalid, conv, &its, res));
+  /* a program that is re-planned within seconds is simulated at 0.2 L/U, at most 4 s: RK4 there
+     moves a 35 deg turn's indices by 0.1 %, 1 m in 800 m, well inside the 1 % of L to which
+     Newton meets the constraints */
+  PetscCall(ProgramSolve(ship, n, st, cp, dRx, dRy, *dphi, D->replan > 0 ? PetscMax(ship->dt_used, PetscMin(4.0, 0.2 * ship->t_LU)) : ship->dt_used, keep ? D->accept : 0, g, D->J, &D->jvalid, conv, &its, res));
   if (its < 0) {
     ap->stats.newton_damped++;
     its = -its;
@@ -780,7 +780,7 @@ PetscErrorCode ShipAutopilotCreate_Study(ShipAutopilot ap)
   PetscCall(LOSDataInit(ap, &D->los));
   D->replan   = 10;
   D->turn_max = 20;
-  D->ncand    = 4;
+  D->ncand    = 6;
   D->keep_dest = 2;
   D->dcand    = 0.5;
   D->accept   = 0.03;

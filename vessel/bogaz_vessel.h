@@ -178,6 +178,19 @@ typedef struct {
 /* Ramming: a hull point outside the water or within half a beam of the wall; grounding: depth
    below the draught. Also returns the smallest wall clearance of the three points (m). Pure. */
 PetscErrorCode ShipCheckContact(Ship ship, BogazCurrent cur, ShipState *st, ShipEvent *ev, PetscReal *clearance);
+/* The wall distances of the last exact checks (zero it before the first call of a run). */
+typedef struct {
+  PetscBool  valid[3];
+  PetscReal  wall[3], xy[6];
+  PetscInt64 exact, bounded; /* wall distances searched, and bounded instead */
+} ShipContactMemory;
+/* The same along a path: a hull point's wall distance is searched only where the bound from its
+   last exact value (the wall distance changes by at most the distance moved) could put its
+   clearance at or below max(floor, 0); elsewhere that bound stands in. Events are those of
+   ShipCheckContact, and the clearance is exact whenever it is at most max(floor, 0): with floor
+   the smallest clearance met so far, the closest approach of a path is found exactly. */
+PetscErrorCode ShipCheckContactBounded(Ship ship, BogazCurrent cur, ShipState *st, PetscReal floor, ShipContactMemory *mem, ShipEvent *ev,
+                                       PetscReal *clearance);
 
 /* ------------------------------------------------------------------------------------- */
 /* Standard manoeuvres (ITTC definitions, IMO MSC.137(76) criteria)                       */
@@ -303,6 +316,12 @@ typedef struct {
   PetscReal   s_start, s_end; /* arc length range along the route, m (s_end < 0: the end) */
   PetscReal   heading0;     /* initial heading, rad (NAN, the default: the route's heading there) */
   PetscReal   speed0;       /* initial speed through the water, m/s (NAN, the default: the calm-water speed) */
+  PetscReal   dt_control;   /* interval of the autopilot's orders, s (default 2: one RK4 step of the ship) */
+  PetscInt    stop_station; /* end the transit (completed) once it has crossed this station of the
+                               geometry (position in its list; -1, the default: at s_end only) */
+  PetscReal   clearance_floor; /* the closest approach to the shore is exact where it is at most this, m
+                                  (default: everywhere); above it, it may be reported too large. A
+                                  contact is found whatever the floor. */
 } ShipTransitSpec;
 
 typedef struct {

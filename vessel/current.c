@@ -54,6 +54,8 @@ static PetscErrorCode ReadRealAttr(hid_t obj, const char where[], const char nam
 }
 
 /* ------------------------------------------------------------------ object */
+static PetscInt64 CurrentSerial = 0;
+
 PetscErrorCode BogazCurrentCreateUniform(MPI_Comm comm, PetscReal ue, PetscReal vn, BogazCurrent *cur)
 {
   BogazCurrent c;
@@ -62,6 +64,7 @@ PetscErrorCode BogazCurrentCreateUniform(MPI_Comm comm, PetscReal ue, PetscReal 
   PetscCheck(!PetscIsInfOrNanReal(ue) && !PetscIsInfOrNanReal(vn), comm, PETSC_ERR_ARG_OUTOFRANGE, "uniform current (%g, %g) m/s is not finite", (double)ue, (double)vn);
   PetscCall(PetscNew(&c));
   c->comm       = comm;
+  c->serial     = ++CurrentSerial;
   c->kind       = 0;
   c->uniform[0] = ue;
   c->uniform[1] = vn;
@@ -214,7 +217,8 @@ static PetscErrorCode CreateFromScenario(MPI_Comm comm, const char path[], const
   PetscCheck(g >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "scenario file %s has no scenario with delta_eta = %+.3f m (available: %s)", path, (double)delta_eta, info.nlinks ? avail : "none");
 
   PetscCall(PetscNew(&c));
-  c->comm = comm;
+  c->comm   = comm;
+  c->serial = ++CurrentSerial;
   PetscCall(PetscStrncpy(c->name, buf, sizeof(c->name)));
   PetscCall(BogazMeshReadHDF5(comm, file, path, &c->mesh));
   PetscCall(BogazMeshGetSizes(c->mesh, &c->nv, &c->nt, NULL));

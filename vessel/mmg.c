@@ -43,12 +43,13 @@ void ShipModelSetUpConstants_Private(ShipModel *M)
   M->cos_stall = PetscCosReal(M->p.rudder_stall);
 }
 
-void ShipForces_Kernel(const ShipModel *M, PetscReal ur, PetscReal vr, PetscReal rr, PetscReal delta, PetscReal n,
-                       PetscReal F[3], ShipForceDetail *det)
+/* The forces with the rudder angle's sine and cosine given (the RK4 stages share them). */
+static inline void Forces(const ShipModel *M, PetscReal ur, PetscReal vr, PetscReal rr, PetscReal sd, PetscReal cd, PetscReal n, PetscReal F[3],
+                          ShipForceDetail *det)
 {
   const ShipCoefficients *c = &M->c;
   const PetscReal         L = M->p.L, DP = M->p.DP;
-  PetscReal               U2 = ur * ur + vr * vr, U = PetscSqrtReal(U2), Un, vp, rp, q, XH, YH, NH, sd, cd;
+  PetscReal               U2 = ur * ur + vr * vr, U = PetscSqrtReal(U2), Un, vp, rp, q, XH, YH, NH;
   PetscReal               beta, betaP, wf, uP, JP, KT, XP, betaR, gR, vR, s, uR, VR, ca, sa, FN, XR, YR, NR;
 
   /* non-dimensionalisation speed, floored at 0.1 m/s so that a ship at rest stays regular */
@@ -78,8 +79,6 @@ void ShipForces_Kernel(const ShipModel *M, PetscReal ur, PetscReal vr, PetscReal
   vR     = Un * gR * betaR;
   s      = PetscSqrtReal(PetscMax(uP * uP + M->kS * KT * n * n, 0.0));
   uR     = c->eps * PetscSqrtReal(M->eta * PetscSqr(uP + c->kappa * (s - uP)) + (1 - M->eta) * uP * uP);
-  sd     = PetscSinReal(delta);
-  cd     = PetscCosReal(delta);
   /* alpha_R = delta - atan2(v_R, u_R), through its sine and cosine (u_R >= 0) */
   VR = PetscSqrtReal(uR * uR + vR * vR);
   if (VR > 0) {
@@ -115,8 +114,14 @@ void ShipForces_Kernel(const ShipModel *M, PetscReal ur, PetscReal vr, PetscReal
   }
 }
 
-void ShipRHS_Kernel(const ShipModel *M, const PetscReal y[6], PetscReal delta, PetscReal n, const ShipCurrentSample *cs,
-                    PetscReal ydot[6])
+void ShipForces_Kernel(const ShipModel *M, PetscReal ur, PetscReal vr, PetscReal rr, PetscReal delta, PetscReal n,
+                       PetscReal F[3], ShipForceDetail *det)
+{
+  Forces(M, ur, vr, rr, PetscSinReal(delta), PetscCosReal(delta), n, F, det);
+}
+
+static inline void RHS(const ShipModel *M, const PetscReal y[6], PetscReal sd, PetscReal cd, PetscReal n, const ShipCurrentSample *cs,
+                       PetscReal ydot[6])
 {
   /* Y&Y 2015 eq. (4) with the sway velocity at midship and the centre of gravity at x_G. Rigid-
      body terms over ground; hydrodynamic, propeller, rudder and added-mass terms with the
@@ -127,7 +132,7 @@ void ShipRHS_Kernel(const ShipModel *M, const PetscReal y[6], PetscReal delta, P
   PetscReal       u = y[3], v = y[4], r = y[5], ur = u - cs->uc, vr = v - cs->vc, rr = r - cs->rc;
   PetscReal       F[3], b1, b2, b3, sp = cs->sp, cp = cs->cp;
 
-  ShipForces_Kernel(M, ur, vr, rr, delta, n, F, NULL);
+  Forces(M, ur, vr, rr, sd, cd, n, F, NULL);
   b1      = F[0] + m * (v * r + xG * r * r) + my * vr * r + mx * cs->ucd;
   b2      = F[1] - m * u * r - mx * ur * r + my * cs->vcd;
   b3      = F[2] - m * xG * u * r;
@@ -137,6 +142,12 @@ void ShipRHS_Kernel(const ShipModel *M, const PetscReal y[6], PetscReal delta, P
   ydot[3] = b1 / M->a11;
   ydot[4] = (M->a33 * b2 - M->a23 * b3) / M->det;
   ydot[5] = (M->a22 * b3 - M->a32 * b2) / M->det;
+}
+
+void ShipRHS_Kernel(const ShipModel *M, const PetscReal y[6], PetscReal delta, PetscReal n, const ShipCurrentSample *cs,
+                    PetscReal ydot[6])
+{
+  RHS(M, y, PetscSinReal(delta), PetscCosReal(delta), n, cs, ydot);
 }
 
 /* body-frame components of an earth-frame vector, heading given by its sine and cosine */
@@ -194,12 +205,20 @@ static int StepRK4(const ShipModel *M, BogazCurrent cur, PetscReal t, PetscReal 
   static const PetscReal c[4] = {0, 0.5, 0.5, 1};
   ShipCurrentSample cs;
   int               out = 0;
+  PetscReal         sd[3], cd[3]; /* the rudder at the start, middle and end of the step */
 
+  sd[0] = PetscSinReal(d0), cd[0] = PetscCosReal(d0);
+  if (d1 == d0) sd[1] = sd[2] = sd[0], cd[1] = cd[2] = cd[0];
+  else {
+    sd[1] = PetscSinReal(d0 + 0.5 * (d1 - d0)), cd[1] = PetscCosReal(d0 + 0.5 * (d1 - d0));
+    sd[2] = PetscSinReal(d0 + (d1 - d0)), cd[2] = PetscCosReal(d0 + (d1 - d0));
+  }
   for (int s = 0; s < 4; s++) {
+    const int j = s == 0 ? 0 : (s == 3 ? 2 : 1);
     for (int i = 0; i < 6; i++) yt[i] = s ? y[i] + c[s] * h * k[s - 1][i] : y[i];
     ShipSampleCurrent_Private(M, cur, t + c[s] * h, yt, hint, &cs);
     out |= cs.outside;
-    ShipRHS_Kernel(M, yt, d0 + c[s] * (d1 - d0), n, &cs, k[s]);
+    RHS(M, yt, sd[j], cd[j], n, &cs, k[s]);
   }
   *nrhs += 4;
   for (int i = 0; i < 6; i++) y[i] += h / 6 * (k[0][i] + 2 * k[1][i] + 2 * k[2][i] + k[3][i]);
@@ -376,7 +395,7 @@ PetscErrorCode ShipStateInit(Ship ship, BogazCurrent cur, PetscReal t, PetscReal
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ShipCheckContact(Ship ship, BogazCurrent cur, ShipState *st, ShipEvent *ev, PetscReal *clearance)
+PetscErrorCode ShipCheckContactBounded(Ship ship, BogazCurrent cur, ShipState *st, PetscReal floor, ShipContactMemory *mem, ShipEvent *ev, PetscReal *clearance)
 {
   const ShipParticulars *p = &ship->model.p;
   PetscReal              sp = PetscSinReal(st->psi), cp = PetscCosReal(st->psi), cmin = PETSC_MAX_REAL;
@@ -384,10 +403,24 @@ PetscErrorCode ShipCheckContact(Ship ship, BogazCurrent cur, ShipState *st, Ship
   PetscFunctionBegin;
   ev->type = SHIP_EVENT_NONE;
   for (PetscInt k = 0; k < 3; k++) {
-    PetscReal off = (1 - k) * 0.5 * p->L, x = st->x + off * sp, y = st->y + off * cp, wall, depth;
+    PetscReal off = (1 - k) * 0.5 * p->L, x = st->x + off * sp, y = st->y + off * cp, wall = -1, depth;
     depth = BogazCurrentDepth(cur, x, y, &st->hint[k]);
-    wall  = BogazCurrentWallDistance(cur, x, y);
-    if (depth < 0) wall = -wall;
+    if (mem && mem->valid[k] && depth >= 0) {
+      /* the distance to the wall changes by at most the distance moved */
+      PetscReal lb = mem->wall[k] - PetscSqrtReal(PetscSqr(x - mem->xy[2 * k]) + PetscSqr(y - mem->xy[2 * k + 1]));
+      if (lb - 0.5 * p->B > PetscMax(floor, 0.0)) wall = lb;
+    }
+    if (wall < 0) {
+      wall = BogazCurrentWallDistance(cur, x, y);
+      if (mem) {
+        mem->valid[k]       = PETSC_TRUE;
+        mem->wall[k]        = wall;
+        mem->xy[2 * k]      = x;
+        mem->xy[2 * k + 1]  = y;
+        mem->exact++;
+      }
+      if (depth < 0) wall = -wall;
+    } else mem->bounded++;
     cmin = PetscMin(cmin, wall - 0.5 * p->B);
     if (ev->type == SHIP_EVENT_NONE) {
       ShipEventType type = SHIP_EVENT_NONE;
@@ -405,5 +438,12 @@ PetscErrorCode ShipCheckContact(Ship ship, BogazCurrent cur, ShipState *st, Ship
     }
   }
   if (clearance) *clearance = cmin;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ShipCheckContact(Ship ship, BogazCurrent cur, ShipState *st, ShipEvent *ev, PetscReal *clearance)
+{
+  PetscFunctionBegin;
+  PetscCall(ShipCheckContactBounded(ship, cur, st, PETSC_MAX_REAL, NULL, ev, clearance));
   PetscFunctionReturn(0);
 }

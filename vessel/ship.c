@@ -384,9 +384,12 @@ PetscErrorCode ShipSetUp(Ship ship)
   ShipModelSetUpConstants_Private(M);
   PetscCheck(M->det > 0 && M->a11 > 0, ship->comm, PETSC_ERR_ARG_OUTOFRANGE, "mass matrix of the ship is not positive definite");
   U             = PetscMax(M->p.service_speed, 1.0);
-  /* RK4 at 0.1 L/U (0.1 to 2 s): against 0.0125 L/U it moves the 35 deg turning indices of
-     KVLCC2 and of the 50-200 m ships by less than 0.05 % (tests/vessel/test_model.c) */
-  ship->dt_used = ship->dt > 0 ? ship->dt : PetscMax(0.1, PetscMin(2.0, 0.1 * L / U));
+  /* RK4 at 0.25 L/U (0.1 to 2 s; 2 s for every ship of the 50-200 m family and KVLCC2): against
+     a step 8 times shorter it moves the 35 deg turning indices of KVLCC2 and of the 50-200 m
+     ships by at most 0.04 % (tests/vessel/test_model.c; at 0.1 L/U it was 0.03 %), and a step
+     of 2 s is one control interval of the transits */
+  ship->t_LU    = L / U;
+  ship->dt_used = ship->dt > 0 ? ship->dt : PetscMax(0.1, PetscMin(2.0, 0.25 * L / U));
   ship->kturn   = 0;
   ship->setup   = PETSC_TRUE;
   PetscCall(PetscInfo(NULL, "ship %s/%s: L %g m, B %g m, d %g m, C_b %g, dt %g s\n", ship->preset, ship->hull, (double)L, (double)M->p.B, (double)M->p.d, (double)M->p.Cb, (double)ship->dt_used));

@@ -84,6 +84,7 @@ struct _p_Ship {
   PetscBool          setup;
   ShipModel          model;
   PetscReal          dt_used;
+  PetscReal          t_LU; /* L / U at the service speed (at least 1 m/s), s */
   PetscReal          kturn;        /* non-dimensional turning gain K' at 10 deg, 0 until computed */
   PetscInt64         nrhs;
 };
@@ -91,6 +92,7 @@ struct _p_Ship {
 /* Scenario or uniform current internals. */
 struct _p_BogazCurrent {
   MPI_Comm      comm;
+  PetscInt64    serial; /* unique within the process, for caches of derived data */
   PetscInt      kind; /* 0 uniform, 1 steady, 2 transient */
   PetscReal     uniform[2];
   char          name[64];
@@ -106,9 +108,22 @@ struct _p_BogazCurrent {
   const PetscInt  *tri, *tedge;
 };
 
+#define ROUTE_BIN 50.0
 struct _p_ShipRoute {
   PetscInt   n;
-  PetscReal *xy, *cum;
+  PetscReal *xy, *cum, *hdg; /* vertices, arc length at them, heading of each segment (rad) */
+  PetscInt  *bin, nbin;      /* bin[k]: the last vertex at or before arc length k ROUTE_BIN m */
+  PetscReal  last[2], last_s, last_off; /* the last projection: point, hint in and out, result */
+  PetscInt   last_hint, last_seg;
+  /* caches of the transits along the route (transit.c), recognised by the serial numbers of the
+     current and the geometry they were computed for (0: none) */
+  PetscInt64 wet_cur;   /* the route's wet range [wet[0], wet[1]] (arc length, m) in that current */
+  PetscReal  wet[2];
+  PetscInt64 lane_geom; /* lane half-widths every LANE_DS m of arc length, NAN until computed, */
+  PetscInt   nlane;     /* and the arc length where each station and checkline of the geometry */
+  PetscReal *lane;      /* crosses the route (NAN where it does not) */
+  PetscInt   nline;
+  PetscReal *line_s;
 };
 
 typedef struct {

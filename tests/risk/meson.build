@@ -37,7 +37,8 @@ if python3.found()
 endif
 
 if get_option('benchmarks')
-  benchmark('bench_traffic_risk', find_program('bench_traffic_risk.sh'), args : [swe_solve, traffic_risk],
+  benchmark('bench_traffic_risk', find_program('bench_traffic_risk.sh'),
+    args : mpiexec.found() ? [swe_solve, traffic_risk, mpiexec.full_path()] : [swe_solve, traffic_risk],
     suite : 'risk', timeout : 1200)
   if python3.found() and mpiexec.found()
     benchmark('bench_accuracy', python3, args : [files('bench_accuracy.py'), swe_solve, traffic_risk, mpiexec.full_path()],
