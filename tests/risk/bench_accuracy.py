@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Benchmark: the accuracy of each risk method against a large Latin-hypercube reference, as a
-function of the number of ship runs, on the Bosphorus at delta eta = +0.35 m (the real ship
+"""Benchmark: the accuracy of each risk method against a large Monte Carlo reference (by default
+the 50,000 transits of the speed target, 25,000 per direction), as a function of the number of
+ship runs, on the Bosphorus at delta eta = +0.35 m (the real ship
 model and autopilot). Prints a Markdown table: method, setting, ship runs, seconds, the strait's
 collision xi, overtaking and all accidents per year, and their errors relative to the reference
 (whose own 95 % interval half-width is printed beside it: smaller errors are not resolved).
-Run: bench_accuracy.py SWE_SOLVE TRAFFIC_RISK MPIEXEC [REFERENCE_SAMPLES]
+Run: bench_accuracy.py SWE_SOLVE TRAFFIC_RISK MPIEXEC [REFERENCE_SAMPLES [REFERENCE_METHOD]]
 """
 import json
 import os
@@ -14,7 +15,8 @@ import sys
 import tempfile
 
 solve, risk, mpiexec = sys.argv[1:4]
-nref = int(sys.argv[4]) if len(sys.argv) > 4 else 4000
+nref = int(sys.argv[4]) if len(sys.argv) > 4 else 25000
+refmethod = sys.argv[5] if len(sys.argv) > 5 else "montecarlo"
 env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 
 
@@ -45,11 +47,11 @@ with tempfile.TemporaryDirectory() as tmp:
     if r.returncode != 0:
         print(r.stderr)
         sys.exit(1)
-    ref = run(tmp, "ref", ["--method", "lhs", "--samples", str(nref), "--seed", "1"])
+    ref = run(tmp, "ref", ["--method", refmethod, "--samples", str(nref), "--seed", "1"])
     R = figures(ref)
     cases = [("discrete", f"bins {b}", ["--bins", b]) for b in ("2,3,3,2", "4,4,4,2", "6,5,5,3", "8,7,7,4")]
-    cases += [(m, f"{n} transits/dir", ["--method", m, "--samples", str(n), "--seed", "7"]) for m in ("montecarlo", "lhs") for n in (100, 400, 1600)]
-    lines = [f"Reference: LHS, {nref} transits per direction, {ref['runs']} runs, {ref['seconds']:.0f} s on 2 ranks: "
+    cases += [(m, f"{n} transits/dir", ["--method", m, "--samples", str(n), "--seed", "7"]) for m in ("montecarlo", "lhs") for n in (100, 400, 1600, 6400)]
+    lines = [f"Reference: {refmethod}, {nref} transits per direction, {ref['runs']} runs, {ref['seconds']:.0f} s on 2 ranks: "
              f"ξ {R['xi']:.4g} ± {half(ref, 'xi'):.2g} /yr², overtaking {R['overtaking']:.4g} ± {half(ref, 'overtaking'):.2g} /yr, "
              f"all accidents {R['all']:.4g} ± {half(ref, 'all'):.2g} /yr (95 % half-widths)", "",
              "| method | setting | ship runs | s (2 ranks) | ξ error | overtaking error | all accidents error | own ξ half-width |",
