@@ -120,7 +120,29 @@ typedef struct {
   BogazGeometry           geom;
   PetscInt64              runs;
   double                  seconds;
+  PetscInt                ntype; /* ship types of the traffic file (0: none given) */
+  const char            (*type_name)[32];
+  const PetscReal        *type_share;
 } Report;
+
+/* A ship type's part of a region's figures. The types of the traffic file sail alike (the same
+   LOA mix, speeds, pilots and causation factors), so a type of share s takes s of the one-ship
+   figures (ramming/grounding, failure to turn, powered grounding) and is involved in
+   1 - (1 - s)^2 of the two-ship ones (collision, head-on, overtaking).
+   out: xi involving, Lambda north, Lambda south, accidents[4] (head-on, overtaking, failure to
+   turn, powered grounding), accidents in all. */
+static void TypeFigures(const RiskRegionResult *x, PetscReal s, PetscReal out[8])
+{
+  const PetscReal two = 1 - (1 - s) * (1 - s);
+  out[0] = two * x->xi;
+  out[1] = s * x->lambda[0];
+  out[2] = s * x->lambda[1];
+  out[3] = two * x->accidents[0];
+  out[4] = two * x->accidents[1];
+  out[5] = s * x->accidents[2];
+  out[6] = s * x->accidents[3];
+  out[7] = out[3] + out[4] + out[5] + out[6];
+}
 
 static void JsonNumber(FILE *fp, PetscReal x)
 {
@@ -149,7 +171,7 @@ static void JsonInterval(FILE *fp, const char *key, const PetscReal ci[2])
 }
 
 /* The figures of a region or of the whole strait, as JSON members. */
-static void JsonFigures(FILE *fp, const RiskRegionResult *x)
+static void JsonFigures(FILE *fp, const Report *R, const RiskRegionResult *x)
 {
   fprintf(fp, "\"collision\": ");
   JsonNumber(fp, x->xi);
@@ -179,7 +201,26 @@ static void JsonFigures(FILE *fp, const RiskRegionResult *x)
     fprintf(fp, "%s", c ? ", " : "");
     JsonInterval(fp, cause_key[c], x->accidents_ci[c]);
   }
-  fprintf(fp, "}");
+  fprintf(fp, "},\n     \"by_ship_type\": [");
+  for (PetscInt k = 0; k < R->ntype; k++) {
+    PetscReal f[8];
+    TypeFigures(x, R->type_share[k], f);
+    fprintf(fp, "%s{\"name\": ", k ? ", " : "");
+    JsonString(fp, R->type_name[k]);
+    fprintf(fp, ", \"share\": %.6g, \"collision_involving\": ", (double)R->type_share[k]);
+    JsonNumber(fp, f[0]);
+    fprintf(fp, ", \"grounding\": ");
+    JsonNumber(fp, f[1] + f[2]);
+    fprintf(fp, ", \"accidents_involving\": ");
+    JsonNumber(fp, f[7]);
+    fprintf(fp, ", \"accidents_per_year\": {");
+    for (int c = 0; c < 4; c++) {
+      fprintf(fp, "%s\"%s\": ", c ? ", " : "", cause_key[c]);
+      JsonNumber(fp, f[3 + c]);
+    }
+    fprintf(fp, "}}");
+  }
+  fprintf(fp, "]");
 }
 
 static PetscErrorCode JsonWrite(FILE *fp, void *ctx)
@@ -209,11 +250,11 @@ static PetscErrorCode JsonWrite(FILE *fp, void *ctx)
     fprintf(fp, ", \"p_overlap\": ");
     JsonNumber(fp, x->p_overlap);
     fprintf(fp, ",\n     ");
-    JsonFigures(fp, x);
+    JsonFigures(fp, R, x);
     fprintf(fp, "}%s\n", r + 1 < R->nreg ? "," : "");
   }
   fprintf(fp, "  ],\n  \"totals\": {");
-  JsonFigures(fp, R->tot);
+  JsonFigures(fp, R, R->tot);
   fprintf(fp, "}\n}\n");
   PetscFunctionReturn(0);
 }
@@ -363,6 +404,31 @@ static PetscErrorCode H5Write(const char path[], Report *R, RiskStudy study)
   PetscCall(WriteDouble(g, "loa_edges", nloa + 1, 0, edges, "m"));
   PetscCall(WriteDouble(g, "p_ground_by_class", 2 * nloa, n, pg, "1; rows (direction north, south) x LOA class, columns regions"));
   PetscCall(WriteDouble(g, "p_overlap_by_class", nloa * nloa, n, po, "1; rows northbound class x southbound class, columns regions"));
+  if (R->ntype) {
+    /* ship types: names (newline-separated), shares, and the expected accidents a year involving
+       a ship of each type, by region */
+    size_t     len = 1;
+    char      *all;
+    PetscReal *a;
+    for (PetscInt k = 0; k < R->ntype; k++) len += strlen(R->type_name[k]) + 1;
+    PetscCall(PetscCalloc1(len, &all));
+    for (PetscInt k = 0; k < R->ntype; k++) {
+      PetscCall(PetscStrlcat(all, R->type_name[k], len));
+      if (k + 1 < R->ntype) PetscCall(PetscStrlcat(all, "\n", len));
+    }
+    PetscCall(BogazH5WriteAttrString(g, "ship_type_names", all));
+    PetscCall(PetscFree(all));
+    PetscCall(WriteDouble(g, "ship_type_share", R->ntype, 0, R->type_share, "1"));
+    PetscCall(PetscMalloc1(R->ntype * n + 1, &a));
+    for (PetscInt k = 0; k < R->ntype; k++)
+      for (PetscInt r = 0; r < n; r++) {
+        PetscReal f[8];
+        TypeFigures(&R->res[r], R->type_share[k], f);
+        a[k * n + r] = f[7];
+      }
+    PetscCall(WriteDouble(g, "accidents_involving_ship_type", R->ntype, n, a, "1/year; rows ship types, columns regions (types sail alike: one-ship accidents by share, two-ship ones involving the type)"));
+    PetscCall(PetscFree(a));
+  }
   PetscCall(RiskStudyGetBalance(study, bal));
   PetscCall(WriteDouble(g, "mass_balance", 2, 3, &bal[0][0], "1; rows north, south; columns entered, grounded, exited"));
   PetscCall(PetscFree(t));
@@ -390,6 +456,11 @@ static PetscErrorCode PrintTable(Report *R)
   printf("\nxi/Lambda (whole strait): %.4g; expected accidents per year, all types: %.3g", t->lambda_sum > 0 ? (double)(t->xi / t->lambda_sum) : NAN, (double)t->accidents_sum);
   if (t->accidents_sum_ci[0] == t->accidents_sum_ci[0]) printf(" (95 %% interval %.3g to %.3g)", (double)t->accidents_sum_ci[0], (double)t->accidents_sum_ci[1]);
   printf("\n");
+  for (PetscInt k = 0; k < R->ntype; k++) {
+    PetscReal f[8];
+    TypeFigures(t, R->type_share[k], f);
+    printf("%s %s (%.0f %% of the ships): involved in %.3g accidents a year, xi %.3g, Lambda %.3g\n", k ? "              " : "by ship type:", R->type_name[k], 100 * (double)R->type_share[k], (double)f[7], (double)f[0], (double)(f[1] + f[2]));
+  }
   /* rankings */
   for (int pass = 0; pass < 2; pass++) {
     for (PetscInt r = 0; r < R->nreg; r++) order[r] = r;
@@ -520,6 +591,9 @@ static PetscErrorCode Run(int argc, char **argv)
   rep.traffic  = traffic.name;
   rep.autopilot = autopilot;
   rep.Q        = traffic.transits_per_year;
+  rep.ntype      = traffic.ntype;
+  rep.type_name  = (const char(*)[32])traffic.type_name;
+  rep.type_share = traffic.type_share;
   rep.seconds  = Now() - prog.t0;
   PetscCall(RiskStudyGetRunCount(study, &rep.runs));
   PetscCall(RiskStraitGetGeometry(strait, &rep.geom));

@@ -49,6 +49,20 @@ with tempfile.TemporaryDirectory() as tmp:
                "JSON summary: 10 regions with name, collision, grounding, accidents per year")
         with open(base + ".json") as f:
             expect(json.load(f) == summary, "the .json file equals the summary on stdout")
+        # ship types of the traffic file (tankers 10 %): one-ship figures by share, two-ship
+        # figures involving the type with probability 1 - (1 - s)^2
+        tot = summary["totals"]
+        types = {t["name"]: t for t in tot["by_ship_type"]}
+        tk = types.get("tanker")
+        expect(tk is not None and abs(tk["share"] - 0.1) < 1e-12, f"totals carry the tankers' part ({list(types)})")
+        if tk:
+            a, at = tk["accidents_per_year"], tot["accidents_per_year"]
+            expect(abs(a["failure_to_turn"] - 0.1 * at["failure_to_turn"]) <= 1e-5 * at["failure_to_turn"]
+                   and abs(a["overtaking"] - 0.19 * at["overtaking"]) <= 1e-5 * at["overtaking"]
+                   and abs(tk["collision_involving"] - 0.19 * tot["collision"]) <= 1e-5 * tot["collision"],
+                   f"tankers: failure to turn 10 %, overtaking and collision involving 19 % of the totals ({tk})")
+            expect(abs(sum(t["accidents_per_year"]["failure_to_turn"] for t in types.values()) - at["failure_to_turn"]) <= 1e-5 * at["failure_to_turn"],
+                   "one-ship accidents split over the types add up to the total")
         with open(base + ".csv") as f:
             rows = list(csv.DictReader(f))
         expect(len(rows) == 10 and all(abs(float(rows[i]["collision_xi"]) - (regions[i]["collision"] or 0)) <= 1e-5 * abs(float(rows[i]["collision_xi"])) + 1e-300 for i in range(10)),
@@ -66,6 +80,12 @@ with tempfile.TemporaryDirectory() as tmp:
                 xi = g["collision_xi"][...]
                 acc = g["accidents_per_year"][...]
                 bal = g["mass_balance"][...]
+                tnames = g.attrs["ship_type_names"]
+                tacc = g["accidents_involving_ship_type"][...]
+            tnames = (tnames.decode() if isinstance(tnames, bytes) else str(tnames)).split("\n")
+            expect(tnames == ["tanker", "other"] and tacc.shape == (2, 10)
+                   and abs(tacc[0].sum() - summary["totals"]["by_ship_type"][0]["accidents_involving"]) <= 1e-4 * tacc[0].sum(),
+                   f"HDF5 accidents by ship type match the JSON ({tnames}, {tacc.shape})")
             expect(all(abs(xi[i] - (regions[i]["collision"] or 0)) <= 1e-5 * abs(xi[i]) + 1e-300 for i in range(10)), "HDF5 collision_xi matches the JSON")
             expect(abs(acc[3, 2] - regions[3]["accidents_per_year"]["failure_to_turn"]) <= 1e-5 * abs(acc[3, 2]) + 1e-300, "HDF5 accidents table matches the JSON")
             expect(all(abs(bal[d, 0] - bal[d, 1] - bal[d, 2]) < 1e-10 for d in range(2)), f"mass balance entered = grounded + exited ({bal.tolist()})")
