@@ -87,6 +87,67 @@ static PetscErrorCode LaneKeeping(const char *field, BogazGeometry geom, BogazCu
   PetscFunctionReturn(0);
 }
 
+/* The transit's shortcuts change nothing: along a whole transit (LOS-PID, 200 m, southbound,
+   every step recorded) the closest approach equals the smallest exact clearance of the recorded
+   states (ShipCheckContact at every one), the hinted route projection equals the full one, and a
+   run that asks only about contact (clearance floor 0) crosses every line at the same point. */
+static PetscErrorCode Shortcuts(BogazGeometry geom, BogazCurrent cur)
+{
+  Ship              ship;
+  ShipAutopilot     ap;
+  ShipRoute         route;
+  ShipTransitSpec   spec;
+  ShipTransitResult r, r0;
+  const BogazLine  *line;
+  PetscReal         cmin = PETSC_MAX_REAL, dproj = 0;
+  PetscInt          seg = -1, same = 1;
+
+  PetscFunctionBegin;
+  PetscCall(BogazGeometryGetRoute(geom, "southbound", &line));
+  PetscCall(ShipRouteCreate(line->n, line->xy, &route));
+  PetscCall(ShipCreate(PETSC_COMM_WORLD, &ship));
+  PetscCall(ShipSetLOA(ship, 200));
+  PetscCall(ShipSetUp(ship));
+  PetscCall(ShipAutopilotCreate(ship, &ap));
+  PetscCall(ShipAutopilotSetType(ap, "los-pid"));
+  PetscCall(ShipAutopilotSetRoute(ap, route));
+  PetscCall(ShipAutopilotSetUp(ap));
+  PetscCall(ShipTransitSpecDefault(&spec));
+  spec.northbound = PETSC_FALSE;
+  spec.dt_out     = spec.dt_control;
+  PetscCall(ShipTransitRun(ship, ap, cur, route, geom, &spec, &r));
+  for (PetscInt i = 0; i < r.ntrack; i++) {
+    ShipState st;
+    ShipEvent ev;
+    PetscReal c, s1, e1, s2, e2;
+    PetscInt  nohint = -1;
+    PetscCall(PetscMemzero(&st, sizeof(st)));
+    st.hint[0] = st.hint[1] = st.hint[2] = -1;
+    st.t = r.track[9 * i], st.x = r.track[9 * i + 1], st.y = r.track[9 * i + 2], st.psi = r.track[9 * i + 3];
+    PetscCall(ShipCheckContact(ship, cur, &st, &ev, &c));
+    cmin = PetscMin(cmin, c);
+    ShipRouteProject(route, st.x, st.y, &seg, &s1, &e1);
+    ShipRouteProject(route, st.x, st.y, &nohint, &s2, &e2);
+    dproj = PetscMax(dproj, PetscMax(PetscAbsReal(s1 - s2), PetscAbsReal(e1 - e2)));
+  }
+  EXPECT(r.completed && r.ntrack > 1000, "shortcut check: the transit completed with every step recorded (%" PetscInt_FMT " states)", r.ntrack);
+  EXPECT(cmin == r.min_clearance, "closest approach %.9g m from the bounded checks, %.9g m from exact checks at every state", (double)r.min_clearance, (double)cmin);
+  EXPECT(dproj < 1e-9, "hinted and full route projections differ by %.3g m along the track", (double)dproj);
+  PetscCall(ShipAutopilotSetUp(ap));
+  spec.clearance_floor = 0;
+  PetscCall(ShipTransitRun(ship, ap, cur, route, geom, &spec, &r0));
+  for (PetscInt i = 0; i < r.ncheck; i++)
+    if (r.check[i].crossed != r0.check[i].crossed || (r.check[i].crossed && r.check[i].along != r0.check[i].along)) same = 0;
+  EXPECT(same && r0.completed == r.completed && r0.ntrack == r.ntrack, "a contact-only run (clearance floor 0) crosses the checklines as the full one");
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "shortcuts: %" PetscInt_FMT " states, closest approach %.2f m (exact %.2f m), projections within %.1e m\n", r.ntrack, (double)r.min_clearance, (double)cmin, (double)dproj));
+  PetscCall(ShipTransitResultReset(&r));
+  PetscCall(ShipTransitResultReset(&r0));
+  PetscCall(ShipAutopilotDestroy(&ap));
+  PetscCall(ShipDestroy(&ship));
+  PetscCall(ShipRouteDestroy(&route));
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode Run(const char *swe_solve)
 {
   BogazGeometry     geom;
@@ -108,6 +169,7 @@ static PetscErrorCode Run(const char *swe_solve)
   PetscCall(PetscFree4(u, v, ue, ve));
   PetscCall(BogazCurrentCreateFromScenario(PETSC_COMM_WORLD, file, 0.35, &cur));
   PetscCall(LaneKeeping("analytic", geom, cur));
+  PetscCall(Shortcuts(geom, cur));
   /* pilot errors (reported) */
   PetscCall(Transit("analytic", geom, cur, "los-pid", 200, PETSC_FALSE, 0.8, 60, 0, &r));
   PetscCall(ShipTransitResultReset(&r));
