@@ -46,6 +46,9 @@ DEMO_DETA := 0.35 0.77 -0.20
 # reversal) and 12 h (recovery).
 EVENT_RES   := 80
 EVENT_ENTRY := 0 21600 32400 43200
+# the event's risk by Latin hypercube sampling, with intervals: the default bins turned one
+# node's grounding into a rate (README, the orkoz event)
+EVENT_RISK  := --method lhs --samples 2000
 demo: build
 	@mkdir -p $(OUT)
 	./$(BUILD)/mesh/swe-mesh --out $(OUT)/bosphorus-mesh.h5
@@ -60,7 +63,7 @@ demo: build
 	$(PYTHON) examples/compare_risk.py $(OUT)/risk_*.json --out $(OUT)/risk_comparison
 	./$(BUILD)/solver/swe-solve --resolution $(EVENT_RES) --event data/bosphorus/orkoz-event.txt --out $(OUT)/orkoz-event.h5
 	for t in $(EVENT_ENTRY); do \
-	  ./$(BUILD)/risk/traffic-risk --scenario $(OUT)/orkoz-event.h5 --scenario-name event_orkoz --time $$t --out $(OUT)/orkoz_risk_$$t.h5 > $(OUT)/orkoz_risk_$$t.txt || exit 1; \
+	  ./$(BUILD)/risk/traffic-risk --scenario $(OUT)/orkoz-event.h5 --scenario-name event_orkoz --time $$t $(EVENT_RISK) --out $(OUT)/orkoz_risk_$$t.h5 > $(OUT)/orkoz_risk_$$t.txt || exit 1; \
 	done
 	$(PYTHON) examples/orkoz_event.py $(OUT)/orkoz-event.h5 $(foreach t,$(filter-out 0,$(EVENT_ENTRY)),$(OUT)/orkoz_risk_$(t).json) \
 	  --mean $(OUT)/orkoz_risk_0.json --out $(OUT)/orkoz_event

@@ -151,10 +151,12 @@ def main():
     rows = []
     for s, (x, ci) in zip(runs, acc):
         t = s["totals"]
+        gci = t.get("grounding_interval") or [None, None]
         rows.append({"entry_time_s": s["entry_time_s"], "delta_eta_m": s["delta_eta_m"],
                      "accidents_per_year": x, "accidents_lo": "" if ci is None else ci[0], "accidents_hi": "" if ci is None else ci[1],
                      "ratio_to_mean": x / m_acc if m_acc > 0 else float("nan"),
                      "collision_xi": t["collision"], "grounding_lambda": t["grounding"],
+                     "grounding_lo": "" if gci[0] is None else gci[0], "grounding_hi": "" if gci[1] is None else gci[1],
                      **{k: t["accidents_per_year"][k] for k in KINDS}})
     tmp = args.out + ".csv.tmp"
     with open(tmp, "w", newline="") as f:
@@ -175,9 +177,10 @@ def main():
              "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         ci = "" if r["accidents_lo"] == "" else f" [{r['accidents_lo']:.3g}, {r['accidents_hi']:.3g}]"
+        gci = "" if r["grounding_lo"] == "" else f" [{r['grounding_lo']:.3g}, {r['grounding_hi']:.3g}]"
         lines.append(f"| {r['entry_time_s'] / 3600:.1f} | {r['delta_eta_m']:+.2f} | {r['accidents_per_year']:.3g}{ci} | {r['ratio_to_mean']:.3f} | "
                      f"{r['failure_to_turn']:.3g} | {r['overtaking']:.3g} | {r['head_on']:.3g} | {r['powered_grounding']:.3g} | "
-                     f"{r['collision_xi']:.3g} | {r['grounding_lambda']:.3g} |")
+                     f"{r['collision_xi']:.3g} | {r['grounding_lambda']:.3g}{gci} |")
     lines.append(f"| mean state | {mean['delta_eta_m']:+.2f} | {m_acc:.3g}" + ("" if m_ci is None else f" [{m_ci[0]:.3g}, {m_ci[1]:.3g}]") + " | 1 | "
                  + " | ".join(f"{float(mean['totals']['accidents_per_year'][k] or 0):.3g}" for k in ["failure_to_turn", "overtaking", "head_on", "powered_grounding"])
                  + f" | {mean['totals']['collision']:.3g} | {mean['totals']['grounding']:.3g} |")
