@@ -81,7 +81,11 @@ static PetscErrorCode Monitor(void *ctx, PetscInt done, PetscInt total)
   PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
   if (p->tty && rank == 0) {
     int w = 40, k = (int)(w * done / PetscMax(total, 1));
-    fprintf(stderr, "\r[%.*s%*s] %3d%% %6.1f s", k, "########################################", w - k, "", (int)(100 * done / PetscMax(total, 1)), Now() - p->t0);
+    double el = Now() - p->t0;
+    fprintf(stderr, "\r[%.*s%*s] %3d%% %6.1f s", k, "########################################", w - k, "", (int)(100 * done / PetscMax(total, 1)), el);
+    /* time left, from the pace so far */
+    if (done > 0 && done < total) fprintf(stderr, ", about %.0f s left ", el * (double)(total - done) / (double)done);
+    else fprintf(stderr, "%20s", "");
     if (done >= total) fprintf(stderr, "\n");
     fflush(stderr);
   }
