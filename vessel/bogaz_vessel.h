@@ -180,9 +180,8 @@ typedef struct {
 PetscErrorCode ShipCheckContact(Ship ship, BogazCurrent cur, ShipState *st, ShipEvent *ev, PetscReal *clearance);
 /* The wall distances of the last exact checks (zero it before the first call of a run). */
 typedef struct {
-  PetscBool  valid[3];
-  PetscReal  wall[3], xy[6];
-  PetscInt64 exact, bounded; /* wall distances searched, and bounded instead */
+  PetscBool valid[3];
+  PetscReal wall[3], xy[6];
 } ShipContactMemory;
 /* The same along a path: a hull point's wall distance is searched only where the bound from its
    last exact value (the wall distance changes by at most the distance moved) could put its

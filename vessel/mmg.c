@@ -417,10 +417,9 @@ PetscErrorCode ShipCheckContactBounded(Ship ship, BogazCurrent cur, ShipState *s
         mem->wall[k]        = wall;
         mem->xy[2 * k]      = x;
         mem->xy[2 * k + 1]  = y;
-        mem->exact++;
       }
       if (depth < 0) wall = -wall;
-    } else mem->bounded++;
+    }
     cmin = PetscMin(cmin, wall - 0.5 * p->B);
     if (ev->type == SHIP_EVENT_NONE) {
       ShipEventType type = SHIP_EVENT_NONE;

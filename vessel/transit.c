@@ -49,49 +49,6 @@ PetscErrorCode ShipTransitLaneHalfWidth(BogazGeometry geom, PetscReal x, PetscRe
    every control step cost a fifth of a transit. The table lives in the route, for the geometry
    it was computed for, so that the many runs of a risk study along one route share it. */
 #define LANE_DS 25.0
-/* Arc length of the route where the polyline ln first crosses it (NAN if it does not). */
-static PetscReal LineRouteCrossing(ShipRoute R, const BogazLine *ln)
-{
-  for (PetscInt j = 0; j + 1 < R->n; j++) {
-    const PetscReal *a = &R->xy[2 * j], *b = &R->xy[2 * j + 2];
-    for (PetscInt i = 0; i + 1 < ln->n; i++) {
-      const PetscReal *c = &ln->xy[2 * i], *d = &ln->xy[2 * i + 2];
-      PetscReal        rx = b[0] - a[0], ry = b[1] - a[1], sx = d[0] - c[0], sy = d[1] - c[1], den = rx * sy - ry * sx, t, u;
-      if (PetscAbsReal(den) <= 1e-12) continue;
-      t = ((c[0] - a[0]) * sy - (c[1] - a[1]) * sx) / den;
-      u = ((c[0] - a[0]) * ry - (c[1] - a[1]) * rx) / den;
-      if (t >= 0 && t <= 1 && u >= 0 && u <= 1) return R->cum[j] + t * (R->cum[j + 1] - R->cum[j]);
-    }
-  }
-  return NAN;
-}
-
-/* The route's tables for a geometry: lane half-widths (filled lazily) and the stations' and
-   checklines' crossings of the route. */
-static PetscErrorCode RouteGeometryPrepare(ShipRoute R, BogazGeometry geom)
-{
-  PetscInt64       id = BogazGeometrySerial(geom);
-  PetscReal        len;
-  PetscInt         nst, nck;
-  const BogazLine *st, *ck;
-
-  PetscFunctionBegin;
-  if (R->lane_geom == id && R->lane) PetscFunctionReturn(0);
-  PetscCall(PetscFree(R->lane));
-  PetscCall(PetscFree(R->line_s));
-  PetscCall(ShipRouteGetLength(R, &len));
-  R->nlane = (PetscInt)(len / LANE_DS) + 2;
-  PetscCall(PetscMalloc1(R->nlane, &R->lane));
-  for (PetscInt i = 0; i < R->nlane; i++) R->lane[i] = NAN;
-  PetscCall(BogazGeometryGetStations(geom, &nst, &st));
-  PetscCall(BogazGeometryGetCheckLines(geom, &nck, &ck));
-  R->nline = nst + nck;
-  PetscCall(PetscMalloc1(R->nline + 1, &R->line_s));
-  for (PetscInt i = 0; i < nst + nck; i++) R->line_s[i] = LineRouteCrossing(R, i < nst ? &st[i] : &ck[i - nst]);
-  R->lane_geom = id;
-  PetscFunctionReturn(0);
-}
-
 static PetscErrorCode LaneTableHalf(ShipRoute R, BogazGeometry geom, PetscReal s, PetscReal *half)
 {
   PetscInt  k = (PetscInt)PetscFloorReal(s / LANE_DS);
@@ -157,6 +114,41 @@ static int CrossLine(const BogazLine *ln, const PetscReal a[2], const PetscReal 
     acc += l;
   }
   return 0;
+}
+
+/* Arc length of the route where the polyline ln first crosses it (NAN if it does not). */
+static PetscReal LineRouteCrossing(ShipRoute R, const BogazLine *ln)
+{
+  PetscReal w, along;
+  for (PetscInt j = 0; j + 1 < R->n; j++)
+    if (CrossLine(ln, &R->xy[2 * j], &R->xy[2 * j + 2], &w, &along)) return R->cum[j] + w * (R->cum[j + 1] - R->cum[j]);
+  return NAN;
+}
+
+/* The route's tables for a geometry: lane half-widths (filled lazily) and the stations' and
+   checklines' crossings of the route. */
+static PetscErrorCode RouteGeometryPrepare(ShipRoute R, BogazGeometry geom)
+{
+  PetscInt64       id = BogazGeometrySerial(geom);
+  PetscReal        len;
+  PetscInt         nst, nck;
+  const BogazLine *st, *ck;
+
+  PetscFunctionBegin;
+  if (R->lane_geom == id && R->lane) PetscFunctionReturn(0);
+  PetscCall(PetscFree(R->lane));
+  PetscCall(PetscFree(R->line_s));
+  PetscCall(ShipRouteGetLength(R, &len));
+  R->nlane = (PetscInt)(len / LANE_DS) + 2;
+  PetscCall(PetscMalloc1(R->nlane, &R->lane));
+  for (PetscInt i = 0; i < R->nlane; i++) R->lane[i] = NAN;
+  PetscCall(BogazGeometryGetStations(geom, &nst, &st));
+  PetscCall(BogazGeometryGetCheckLines(geom, &nck, &ck));
+  R->nline = nst + nck;
+  PetscCall(PetscMalloc1(R->nline + 1, &R->line_s));
+  for (PetscInt i = 0; i < nst + nck; i++) R->line_s[i] = LineRouteCrossing(R, i < nst ? &st[i] : &ck[i - nst]);
+  R->lane_geom = id;
+  PetscFunctionReturn(0);
 }
 
 PetscErrorCode ShipTransitRun(Ship ship, ShipAutopilot ap, BogazCurrent cur, ShipRoute route, BogazGeometry geom, const ShipTransitSpec *spec,
