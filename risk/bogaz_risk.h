@@ -38,48 +38,77 @@ PetscErrorCode RiskDistDestroy(RiskDist *d);
 /* ------------------------------------------------------------------------------------- */
 /* Traffic description (JSON, format "bogaz-traffic" version 1; see README)               */
 /* ------------------------------------------------------------------------------------- */
-#define RISK_TRAFFIC_FORMAT_VERSION 1
+#define RISK_TRAFFIC_FORMAT_VERSION 2 /* version 1 (no speed distribution, no failures) is still read */
 enum { RISK_NORTH = 0, RISK_SOUTH = 1 };
 
 /* The causation factors of the traffic file (its "causation" keys): head-on and overtaking
    collisions, crossing/bend collisions (read and kept; bend collisions are not modelled), powered
-   grounding (used for both grounding categories, I and II). */
+   grounding (used for both grounding categories, I and II), and the collision of a ship of the
+   other lane with a disabled ship in it. */
 typedef enum {
   RISK_CAUSE_HEAD_ON           = 0, /* "head_on" */
   RISK_CAUSE_OVERTAKING        = 1, /* "overtaking" */
   RISK_CAUSE_CROSSING_BEND     = 2, /* "crossing_bend" */
   RISK_CAUSE_POWERED_GROUNDING = 3, /* "powered_grounding" */
-  RISK_NCAUSE                  = 4
+  RISK_CAUSE_DRIFT_COLLISION   = 4, /* "drift_collision": a ship of the other lane fails to avoid a disabled ship in her lane */
+  RISK_NCAUSE                  = 5
 } RiskCause;
 /* The accident types the study reports (RiskRegionResult.accidents): head-on and overtaking
-   collisions, failure to turn at a bend (IWRAP grounding category II) and powered grounding
-   (category I). */
+   collisions, failure to turn at a bend (IWRAP grounding category II, sailed: the ship holds her
+   heading for the time until the next position check, then turns hard), powered grounding
+   (category I), grounding or ramming of a ship disabled by a blackout or a steering failure
+   (drifting), and collision of such a ship with the other lane's traffic. */
 typedef enum {
   RISK_ACCIDENT_HEAD_ON           = 0,
   RISK_ACCIDENT_OVERTAKING        = 1,
   RISK_ACCIDENT_FAILURE_TO_TURN   = 2,
   RISK_ACCIDENT_POWERED_GROUNDING = 3,
-  RISK_NACCIDENT                  = 4
+  RISK_ACCIDENT_DRIFT_GROUNDING   = 4,
+  RISK_ACCIDENT_DRIFT_COLLISION   = 5,
+  RISK_NACCIDENT                  = 6
 } RiskAccident;
 /* Key of a causation factor in the traffic file ("head_on" ...) and of an accident type in the
-   reports ("head_on", "overtaking", "failure_to_turn", "powered_grounding"). */
+   reports ("head_on", "overtaking", "failure_to_turn", "powered_grounding", "drift_grounding",
+   "drift_collision"). */
 const char *RiskCauseName(RiskCause c);
 const char *RiskAccidentName(RiskAccident a);
 
+/* Loss of propulsion and of steering, and how a disabled ship is stopped (the traffic file's
+   "failures", format version 2; each value with its source in the file). Rates are per hour of
+   sailing; times in s. */
 typedef struct {
-  char      name[128];
-  PetscReal transits_per_year; /* Q, all directions */
-  PetscReal share[2];          /* share of Q northbound, southbound (sum 1) */
-  RiskDist  loa;               /* LOA, m (within 50-200 m) */
-  RiskDist  entrance[2];       /* lateral offset from the lane mid-line at the entrance, m, starboard positive */
-  RiskDist  epsilon;           /* handling error (1 = perfect) */
-  RiskDist  tau;               /* delay error, s (0 = perfect) */
-  PetscReal speed_kn[2];       /* calm-water speeds, kn */
-  PetscInt  ntype;
-  char      type_name[8][32];
-  PetscReal type_share[8];          /* sum 1 */
-  PetscReal causation[RISK_NCAUSE]; /* indexed by RiskCause */
-  PetscReal check_interval_s;       /* mean time between position checks (IWRAP category II grounding) */
+  PetscBool have;                                   /* the traffic file has "failures" (else the drift categories are not computed: NAN) */
+  PetscReal blackout_per_hour;                      /* loss of propulsion */
+  PetscReal steering_per_hour;                      /* steering failure */
+  PetscReal steering_share[3];                      /* rudder stuck, hard over to port, hard over to starboard (sum 1) */
+  RiskDist  engine_stop_s;                          /* steering failure: delay until the engine is stopped */
+  PetscReal repair_s, repair_loc_h, repair_scale_h; /* repair time: lognormal (scipy's s, loc, scale; hours) */
+  PetscReal anchor_probability;                     /* an anchor let go where it can hold stops the ship with this probability */
+  PetscReal anchor_depth_per_draught;               /* it can hold only where depth < this x draught, */
+  PetscReal anchor_max_sog;                         /* and the ship moves over ground at less than this (m/s) */
+  RiskDist  anchor_delay_s;                         /* from the failure to the anchor being ready to let go */
+  PetscBool tug;                                    /* tugs respond */
+  RiskDist  tug_response_s;                         /* from the failure to a tug holding the ship */
+  PetscBool windage;                                /* the disabled ship feels the scenario's wind */
+} RiskFailures;
+
+typedef struct {
+  char         name[128];
+  PetscReal    transits_per_year; /* Q, all directions */
+  PetscReal    share[2];          /* share of Q northbound, southbound (sum 1) */
+  RiskDist     loa;               /* LOA, m (within 50-200 m) */
+  RiskDist     entrance[2];       /* lateral offset from the lane mid-line at the entrance, m, starboard positive */
+  RiskDist     epsilon;           /* handling error (1 = perfect) */
+  RiskDist     tau;               /* delay error, s (0 = perfect) */
+  PetscReal    speed_kn[2];       /* calm-water speeds, kn (the runs' propeller setting) */
+  PetscBool    have_sog;          /* the file gives speed_over_ground_kn (version 2) */
+  RiskDist     sog_kn[2];         /* transit speeds over ground, kn, per direction: overtaking comes from their differences */
+  PetscInt     ntype;
+  char         type_name[8][32];
+  PetscReal    type_share[8];          /* sum 1 */
+  PetscReal    causation[RISK_NCAUSE]; /* indexed by RiskCause */
+  PetscReal    check_interval_s;       /* mean time between position checks (IWRAP category II grounding) */
+  RiskFailures failures;
 } RiskTraffic;
 
 /* Read and validate a traffic file: every error names the file and the member. Not collective. */
@@ -161,12 +190,17 @@ typedef struct {
    not reached), whether and after which line the ship rammed or grounded, the heading (rad,
    nautical: clockwise from north) and speed through the water (m/s) at the exit station, and
    the mean speed over ground (m/s) of the run. */
+#define RISK_RUN_STATE 8 /* a ship's state as a run records it: t (s since the run's start), and 7 values the runner owns */
 typedef struct {
   PetscInt  nline;
   PetscReal x[RISK_MAX_LINES];
   PetscBool contact;
   PetscInt  contact_line; /* index into x of the first line not reached (x[contact_line] = NAN) */
   PetscReal exit_heading, exit_stw, mean_sog;
+  /* the ship's state at each line reached (state[k][0] = time since the run's start, s), from which
+     a failure run branches off (RiskFailFn); a runner without failure runs leaves them 0 */
+  PetscReal state[RISK_MAX_LINES][RISK_RUN_STATE];
+  PetscReal start[RISK_RUN_STATE]; /* the state at the run's start (t = 0) */
 } RiskRun;
 
 /* Positions along a line run from its west (European) end to its east (Asian) end, so that the
@@ -180,6 +214,43 @@ typedef PetscErrorCode (*RiskRunFn)(void *ctx, PetscInt dir, PetscInt region, Pe
                                     PetscReal eps, PetscReal tau, RiskRun *run);
 /* Beam and draught (m) of a ship of the given LOA, from the ship model's regressions. */
 typedef PetscErrorCode (*RiskHullFn)(void *ctx, PetscReal loa, PetscReal *beam, PetscReal *draught);
+
+/* Failure runs: a run's ship, branched off at one of its states, sailed on with a failure. */
+typedef enum {
+  RISK_FAILURE_BLACKOUT       = 0, /* loss of propulsion at the state of line `line`; the pilot steers while she has way */
+  RISK_FAILURE_RUDDER_STUCK   = 1, /* rudder stays at its angle; engine stopped after engine_stop s */
+  RISK_FAILURE_HARD_PORT      = 2, /* rudder runs hard over to port; engine stopped after engine_stop s */
+  RISK_FAILURE_HARD_STARBOARD = 3, /* rudder runs hard over to starboard; engine stopped after engine_stop s */
+  RISK_FAILURE_NO_TURN        = 4  /* at bend `bend` the ship holds her heading for hold s, then turns hard */
+} RiskFailureType;
+typedef struct {
+  RiskFailureType type;
+  PetscInt        line;        /* blackout and rudder failures: the run's line whose state the failure starts from */
+  PetscInt        bend;        /* no turn: the bend (RiskStudySetBends numbering) */
+  PetscReal       engine_stop; /* rudder failures, s */
+  PetscReal       hold;        /* no turn, s */
+  PetscReal       horizon;     /* the failure run ends this long after the failure (s) */
+  PetscBool       windage;     /* the disabled ship feels the scenario's wind */
+} RiskFailure;
+/* What a failure run reports: when the hull first reached the shore or water shallower than her
+   draught (s after the failure; PETSC_INFINITY if not before the horizon or if she left through an
+   open boundary), and samples of her track at times t (s after the failure): the depth under her
+   (m), her speed over ground (m/s), and while she is in the other direction's lane (in_lane 1, else
+   0) her width across that lane (m), the lane's width there (m) and her velocity along the other
+   direction's course (m/s, positive with that traffic). */
+#define RISK_FAILURE_SAMPLES 512
+typedef struct {
+  PetscReal t_contact;
+  PetscInt  n;
+  PetscReal t[RISK_FAILURE_SAMPLES], depth[RISK_FAILURE_SAMPLES], sog[RISK_FAILURE_SAMPLES];
+  PetscReal in_lane[RISK_FAILURE_SAMPLES], width[RISK_FAILURE_SAMPLES], lane_width[RISK_FAILURE_SAMPLES], v_along[RISK_FAILURE_SAMPLES];
+} RiskFailureTrack;
+/* Sail the failure f of a run (the run's arguments and its record, which holds its states). For a
+   no-turn failure, the runner starts from the last of the run's states (its start and the lines)
+   before the point where the turn begins (the run's start if it begins before that); if the run
+   never reaches that point, track->n = 0. Must be deterministic. */
+typedef PetscErrorCode (*RiskFailFn)(void *ctx, PetscInt dir, PetscInt region, PetscReal loa, PetscReal eps, PetscReal tau, const RiskRun *run,
+                                     const RiskFailure *f, RiskFailureTrack *track);
 
 /* ------------------------------------------------------------------------------------- */
 /* The study                                                                              */
@@ -197,9 +268,12 @@ typedef struct {
   PetscReal p_overlap;   /* mean over checklines of P(hulls overlap | an encounter) */
   PetscReal head_on_candidates, overtaking_candidates[2];
   PetscReal accidents[RISK_NACCIDENT];                                  /* expected per year, indexed by RiskAccident */
-  PetscReal lambda_sum, accidents_sum;                                  /* lambda of both directions; accidents of all four types */
+  PetscReal lambda_sum, accidents_sum;                                  /* lambda of both directions; accidents of all types (NAN ones left out) */
   PetscReal xi_ci[2], lambda_ci[2][2], accidents_ci[RISK_NACCIDENT][2]; /* 95 % intervals (sampled methods; NAN otherwise) */
   PetscReal lambda_sum_ci[2], accidents_sum_ci[2];
+  /* the accidents of the ships of each direction (head-on: NAN, both directions' ships are in it);
+     drift collisions are counted for the direction of the disabled ship */
+  PetscReal accidents_dir[2][RISK_NACCIDENT];
 } RiskRegionResult;
 
 /* Create a study (defaults: the discretised method with linear shape functions, bins 6,5,5,3,
@@ -216,6 +290,9 @@ PetscErrorCode RiskStudySetRegions(RiskStudy study, PetscInt nregion, const Risk
 PetscErrorCode RiskStudySetBends(RiskStudy study, PetscInt nbend, const PetscInt region[], const PetscReal dist_north[],
                                  const PetscReal dist_south[]);
 PetscErrorCode RiskStudySetRunner(RiskStudy study, RiskRunFn run, RiskHullFn hull, void *ctx);
+/* The failure runs (same ctx as the runner). Without them, or without the traffic's "failures",
+   the drift categories are NAN; without them the failure to turn is NAN too. */
+PetscErrorCode RiskStudySetFailureRunner(RiskStudy study, RiskFailFn fail);
 PetscErrorCode RiskStudySetMethod(RiskStudy study, RiskMethod method);
 PetscErrorCode RiskStudySetShape(RiskStudy study, RiskShape shape);
 /* Bins of the discretised method: LOA, entrance position, epsilon, tau. */
@@ -253,10 +330,16 @@ PetscErrorCode RiskStudyGetTotals(RiskStudy study, const RiskRegionResult **tot)
    each region, res[(dir * nloa + l) * nregion + r]; and the LOA bin edges. */
 PetscErrorCode RiskStudyGetClassResults(RiskStudy study, PetscInt *nloa, const PetscReal **loa_edges, const PetscReal **p_ground,
                                         const PetscReal **p_overlap);
+/* Per LOA class and direction, the expected accidents a year of the ships of that class and
+   direction by type, acc[((dir * nloa + l) * nregion + r) * RISK_NACCIDENT + a], for the types
+   sailed one ship at a time (failure to turn, powered grounding, drift grounding, drift
+   collision); NAN for head-on and overtaking, which take two ships. */
+PetscErrorCode RiskStudyGetClassAccidents(RiskStudy study, PetscInt *nloa, const PetscReal **acc);
 /* Mass balance of the propagation: for each direction, initial mass, grounded, exited. */
 PetscErrorCode RiskStudyGetBalance(RiskStudy study, PetscReal balance[2][3]);
-/* Navigation runs made. */
+/* Navigation runs made, and failure runs branched off them. */
 PetscErrorCode RiskStudyGetRunCount(RiskStudy study, PetscInt64 *runs);
+PetscErrorCode RiskStudyGetFailureRunCount(RiskStudy study, PetscInt64 *runs);
 
 /* Study progress: called after each region of each direction (done of total), on every rank. */
 typedef PetscErrorCode (*RiskMonitorFn)(void *ctx, PetscInt done, PetscInt total);

@@ -19,7 +19,7 @@ struct _p_RiskReport {
   RiskMethod              method;
   RiskShape               shape;
   PetscInt                bins[4], nsamples;
-  PetscInt64              seed, runs;
+  PetscInt64              seed, runs, fail_runs;
   const char             *scenario, *name, *kind, *autopilot; /* NULL without a strait */
   PetscReal               entry_time, deta;                   /* NAN for a steady scenario / without a strait */
 };
@@ -45,6 +45,7 @@ PetscErrorCode RiskReportCreate(RiskStudy study, RiskStrait strait, RiskReport *
   PetscCall(RiskStudyGetBins(study, &R->bins[0], &R->bins[1], &R->bins[2], &R->bins[3]));
   PetscCall(RiskStudyGetSamples(study, &R->nsamples, &R->seed));
   PetscCall(RiskStudyGetRunCount(study, &R->runs));
+  PetscCall(RiskStudyGetFailureRunCount(study, &R->fail_runs));
   if (strait) {
     PetscCall(RiskStraitGetScenario(strait, &R->scenario, &R->name, &R->kind, &R->entry_time, &R->deta));
     PetscCall(RiskStraitGetAutopilot(strait, &R->autopilot));
@@ -72,20 +73,23 @@ PetscErrorCode RiskReportDestroy(RiskReport *report)
 
 /* A ship type's part of a region's figures. The types of the traffic file sail alike (the same
    LOA mix, speeds, pilots and causation factors), so a type of share s takes s of the one-ship
-   figures (ramming/grounding, failure to turn, powered grounding) and is involved in
-   1 - (1 - s)^2 of the two-ship ones (collision, head-on, overtaking).
-   out: xi involving, Lambda north, Lambda south, accidents by RiskAccident, accidents in all. */
-static void TypeFigures(const RiskRegionResult *x, PetscReal s, PetscReal out[8])
+   figures (ramming/grounding, failure to turn, powered grounding, drift grounding) and is involved
+   in 1 - (1 - s)^2 of the two-ship ones (collision, head-on, overtaking, drift collision).
+   out: xi involving, Lambda north, Lambda south, accidents by RiskAccident, accidents in all (the
+   types computed). */
+#define NTYPEFIG (4 + RISK_NACCIDENT)
+static void TypeFigures(const RiskRegionResult *x, PetscReal s, PetscReal out[NTYPEFIG])
 {
-  const PetscReal two = 1 - (1 - s) * (1 - s);
-  out[0]              = two * x->xi;
-  out[1]              = s * x->lambda[0];
-  out[2]              = s * x->lambda[1];
-  out[3]              = two * x->accidents[RISK_ACCIDENT_HEAD_ON];
-  out[4]              = two * x->accidents[RISK_ACCIDENT_OVERTAKING];
-  out[5]              = s * x->accidents[RISK_ACCIDENT_FAILURE_TO_TURN];
-  out[6]              = s * x->accidents[RISK_ACCIDENT_POWERED_GROUNDING];
-  out[7]              = out[3] + out[4] + out[5] + out[6];
+  const PetscReal two     = 1 - (1 - s) * (1 - s);
+  out[0]                  = two * x->xi;
+  out[1]                  = s * x->lambda[0];
+  out[2]                  = s * x->lambda[1];
+  out[3 + RISK_NACCIDENT] = 0;
+  for (int c = 0; c < RISK_NACCIDENT; c++) {
+    PetscBool pair = (PetscBool)(c == RISK_ACCIDENT_HEAD_ON || c == RISK_ACCIDENT_OVERTAKING || c == RISK_ACCIDENT_DRIFT_COLLISION);
+    out[3 + c]     = (pair ? two : s) * x->accidents[c];
+    if (out[3 + c] == out[3 + c]) out[3 + RISK_NACCIDENT] += out[3 + c];
+  }
 }
 
 /* The method and its settings, in words: "linear shape, bins 6,5,5,3" or "2000 samples, seed 7". */
@@ -134,9 +138,14 @@ static void JsonFigures(cJSON *o, RiskReport R, const RiskRegionResult *x)
   for (int c = 0; c < RISK_NACCIDENT; c++) cJSON_AddNumberToObject(a, RiskAccidentName((RiskAccident)c), x->accidents[c]);
   a = cJSON_AddObjectToObject(o, "accidents_interval");
   for (int c = 0; c < RISK_NACCIDENT; c++) AddInterval(a, RiskAccidentName((RiskAccident)c), x->accidents_ci[c]);
+  a = cJSON_AddObjectToObject(o, "accidents_by_direction");
+  for (int dir = 0; dir < 2; dir++) {
+    cJSON *d = cJSON_AddObjectToObject(a, dir ? "south" : "north");
+    for (int c = 0; c < RISK_NACCIDENT; c++) cJSON_AddNumberToObject(d, RiskAccidentName((RiskAccident)c), x->accidents_dir[dir][c]);
+  }
   a = cJSON_AddArrayToObject(o, "by_ship_type");
   for (PetscInt k = 0; k < T->ntype; k++) {
-    PetscReal f[8];
+    PetscReal f[NTYPEFIG];
     cJSON    *acc;
     TypeFigures(x, T->type_share[k], f);
     t = cJSON_CreateObject();
@@ -145,7 +154,7 @@ static void JsonFigures(cJSON *o, RiskReport R, const RiskRegionResult *x)
     cJSON_AddNumberToObject(t, "share", T->type_share[k]);
     cJSON_AddNumberToObject(t, "collision_involving", f[0]);
     cJSON_AddNumberToObject(t, "grounding", f[1] + f[2]);
-    cJSON_AddNumberToObject(t, "accidents_involving", f[7]);
+    cJSON_AddNumberToObject(t, "accidents_involving", f[3 + RISK_NACCIDENT]);
     acc = cJSON_AddObjectToObject(t, "accidents_per_year");
     for (int c = 0; c < RISK_NACCIDENT; c++) cJSON_AddNumberToObject(acc, RiskAccidentName((RiskAccident)c), f[3 + c]);
   }
@@ -175,6 +184,20 @@ PetscErrorCode RiskReportWriteJSON(RiskReport R, FILE *fp)
   cJSON_AddStringToObject(root, "traffic", R->traffic->name);
   cJSON_AddNumberToObject(root, "transits_per_year", R->traffic->transits_per_year);
   cJSON_AddNumberToObject(root, "runs", (double)R->runs);
+  cJSON_AddNumberToObject(root, "failure_runs", (double)R->fail_runs);
+  {
+    /* the failure model the figures rest on */
+    const RiskFailures *F = &R->traffic->failures;
+    cJSON              *fo;
+    if (F->have) {
+      fo = cJSON_AddObjectToObject(root, "failures");
+      cJSON_AddNumberToObject(fo, "blackout_per_hour", F->blackout_per_hour);
+      cJSON_AddNumberToObject(fo, "steering_per_hour", F->steering_per_hour);
+      cJSON_AddNumberToObject(fo, "anchor_probability", F->anchor_probability);
+      cJSON_AddBoolToObject(fo, "tug", F->tug);
+      cJSON_AddBoolToObject(fo, "windage", F->windage);
+    } else cJSON_AddNullToObject(root, "failures");
+  }
   cJSON_AddNumberToObject(root, "seconds", round(1000 * R->seconds) / 1000);
   regions = cJSON_AddArrayToObject(root, "regions");
   for (PetscInt r = 0; r < R->nreg; r++) {
@@ -190,6 +213,28 @@ PetscErrorCode RiskReportWriteJSON(RiskReport R, FILE *fp)
   }
   tot = cJSON_AddObjectToObject(root, "totals");
   JsonFigures(tot, R, R->tot);
+  {
+    /* the one-ship accidents of each LOA class and direction, over the whole strait */
+    PetscInt         nloa;
+    const PetscReal *acc, *edges;
+    cJSON           *cl = cJSON_AddArrayToObject(tot, "by_loa_class");
+    PetscCall(RiskStudyGetClassAccidents(R->study, &nloa, &acc));
+    PetscCall(RiskStudyGetClassResults(R->study, NULL, &edges, NULL, NULL));
+    for (PetscInt l = 0; l < nloa; l++) {
+      cJSON *c = cJSON_CreateObject();
+      cJSON_AddItemToArray(cl, c);
+      cJSON_AddNumberToObject(c, "loa_min_m", edges[l]);
+      cJSON_AddNumberToObject(c, "loa_max_m", edges[l + 1]);
+      for (int dir = 0; dir < 2; dir++) {
+        cJSON *d = cJSON_AddObjectToObject(c, dir ? "south" : "north");
+        for (int a = 0; a < RISK_NACCIDENT; a++) {
+          PetscReal sum = 0;
+          for (PetscInt r = 0; r < R->nreg; r++) sum += acc[((dir * nloa + l) * R->nreg + r) * RISK_NACCIDENT + a];
+          cJSON_AddNumberToObject(d, RiskAccidentName((RiskAccident)a), sum);
+        }
+      }
+    }
+  }
   PetscCall(BogazJsonWrite(fp, root));
   cJSON_Delete(root);
   PetscFunctionReturn(0);
@@ -201,7 +246,9 @@ PetscErrorCode RiskReportWriteCSV(RiskReport R, FILE *fp)
 {
   PetscFunctionBegin;
   fprintf(fp, "index,name,collision_xi,collision_lo,collision_hi,grounding_lambda_north,grounding_lambda_south,p_ground_north,p_ground_south,p_"
-              "overlap,head_on_per_year,overtaking_per_year,failure_to_turn_per_year,powered_grounding_per_year\n");
+              "overlap");
+  for (int c = 0; c < RISK_NACCIDENT; c++) fprintf(fp, ",%s_per_year", RiskAccidentName((RiskAccident)c));
+  fprintf(fp, ",accidents_total_per_year\n");
   for (PetscInt r = 0; r < R->nreg; r++) {
     const RiskRegionResult *x = &R->res[r];
     fprintf(fp, "%" PetscInt_FMT ",\"", r);
@@ -209,10 +256,10 @@ PetscErrorCode RiskReportWriteCSV(RiskReport R, FILE *fp)
       if (*c == '"') fputc('"', fp);
       fputc(*c, fp);
     }
-    fprintf(fp, "\",%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", (double)x->xi, (double)x->xi_ci[0], (double)x->xi_ci[1],
-            (double)x->lambda[0], (double)x->lambda[1], (double)x->p_ground[0], (double)x->p_ground[1], (double)x->p_overlap,
-            (double)x->accidents[RISK_ACCIDENT_HEAD_ON], (double)x->accidents[RISK_ACCIDENT_OVERTAKING],
-            (double)x->accidents[RISK_ACCIDENT_FAILURE_TO_TURN], (double)x->accidents[RISK_ACCIDENT_POWERED_GROUNDING]);
+    fprintf(fp, "\",%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g", (double)x->xi, (double)x->xi_ci[0], (double)x->xi_ci[1], (double)x->lambda[0],
+            (double)x->lambda[1], (double)x->p_ground[0], (double)x->p_ground[1], (double)x->p_overlap);
+    for (int c = 0; c < RISK_NACCIDENT; c++) fprintf(fp, ",%.6g", (double)x->accidents[c]);
+    fprintf(fp, ",%.6g\n", (double)x->accidents_sum);
   }
   PetscFunctionReturn(0);
 }
@@ -343,6 +390,11 @@ static PetscErrorCode WriteAttrLines(hid_t obj, const char *name, PetscInt n, co
 
 static const char *RegionName(const void *ctx, PetscInt r) { return ((const RiskRegion *)ctx)[r].name; }
 static const char *TypeName(const void *ctx, PetscInt k) { return ((const RiskTraffic *)ctx)->type_name[k]; }
+static const char *AccidentName(const void *ctx, PetscInt c)
+{
+  (void)ctx;
+  return RiskAccidentName((RiskAccident)c);
+}
 
 /* The contents of /risk (format "bogaz-risk" version 1, README). */
 static PetscErrorCode WriteRiskGroup(RiskReport R, hid_t f)
@@ -377,6 +429,8 @@ static PetscErrorCode WriteRiskGroup(RiskReport R, hid_t f)
   if (R->strait) PetscCall(BogazH5WriteAttrString(g, "autopilot", R->autopilot));
   PetscCall(BogazH5WriteAttrReal(g, "transits_per_year", T->transits_per_year));
   PetscCall(BogazH5WriteAttrInt(g, "runs", (long long)R->runs));
+  PetscCall(BogazH5WriteAttrInt(g, "failure_runs", (long long)R->fail_runs));
+  PetscCall(WriteAttrLines(g, "accident_names", RISK_NACCIDENT, AccidentName, NULL));
   PetscCall(WriteAttrLines(g, "region_names", n, RegionName, R->region));
   PetscCall(PetscMalloc1(RISK_NACCIDENT * 2 * n + 1, &t));
 #define COLUMN(name, expr, units)                    \
@@ -401,7 +455,15 @@ static PetscErrorCode WriteRiskGroup(RiskReport R, hid_t f)
 #undef COLUMN
   for (int c = 0; c < RISK_NACCIDENT; c++)
     for (PetscInt r = 0; r < n; r++) t[r * RISK_NACCIDENT + c] = R->res[r].accidents[c];
-  PetscCall(WriteDouble(g, "accidents_per_year", n, RISK_NACCIDENT, t, "1/year; columns head_on, overtaking, failure_to_turn, powered_grounding"));
+  PetscCall(WriteDouble(g, "accidents_per_year", n, RISK_NACCIDENT, t, "1/year; columns as the attribute accident_names"));
+  for (int dir = 0; dir < 2; dir++)
+    for (int c = 0; c < RISK_NACCIDENT; c++)
+      for (PetscInt r = 0; r < n; r++) t[(dir * n + r) * RISK_NACCIDENT + c] = R->res[r].accidents_dir[dir][c];
+  {
+    const hsize_t dims[3] = {2, (hsize_t)n, RISK_NACCIDENT};
+    PetscCall(WriteDataset(g, "accidents_by_direction", 3, dims, t,
+                           "1/year; (ships sailing north, south) x regions x accident_names (head-on: NaN, it takes both directions)"));
+  }
   for (int c = 0; c < RISK_NACCIDENT; c++)
     for (PetscInt r = 0; r < n; r++) {
       t[(r * RISK_NACCIDENT + c) * 2]     = R->res[r].accidents_ci[c][0];
@@ -410,13 +472,19 @@ static PetscErrorCode WriteRiskGroup(RiskReport R, hid_t f)
   {
     const hsize_t dims[3] = {(hsize_t)n, RISK_NACCIDENT, 2};
     PetscCall(WriteDataset(g, "accidents_interval", 3, dims, t,
-                           "1/year; regions x (head_on, overtaking, failure_to_turn, powered_grounding) x (lower, upper) bound of the 95 % interval "
-                           "(NaN for the discretised method)"));
+                           "1/year; regions x accident_names x (lower, upper) bound of the 95 % interval (NaN for the discretised method)"));
   }
   PetscCall(RiskStudyGetClassResults(R->study, &nloa, &edges, &pg, &po));
   PetscCall(WriteDouble(g, "loa_edges", nloa + 1, 0, edges, "m"));
   PetscCall(WriteDouble(g, "p_ground_by_class", 2 * nloa, n, pg, "1; rows (direction north, south) x LOA class, columns regions"));
   PetscCall(WriteDouble(g, "p_overlap_by_class", nloa * nloa, n, po, "1; rows northbound class x southbound class, columns regions"));
+  {
+    const PetscReal *acc;
+    const hsize_t    dims[4] = {2, (hsize_t)nloa, (hsize_t)n, RISK_NACCIDENT};
+    PetscCall(RiskStudyGetClassAccidents(R->study, NULL, &acc));
+    PetscCall(WriteDataset(g, "accidents_by_class", 4, dims, acc,
+                           "1/year; (north, south) x LOA class x regions x accident_names, the one-ship types (head-on and overtaking: NaN)"));
+  }
   if (T->ntype) {
     /* ship types: names (newline-separated), shares, and the expected accidents a year involving
        a ship of each type, by region */
@@ -426,9 +494,9 @@ static PetscErrorCode WriteRiskGroup(RiskReport R, hid_t f)
     PetscCall(PetscMalloc1(T->ntype * n + 1, &a));
     for (PetscInt k = 0; k < T->ntype; k++)
       for (PetscInt r = 0; r < n; r++) {
-        PetscReal f[8];
+        PetscReal f[NTYPEFIG];
         TypeFigures(&R->res[r], T->type_share[k], f);
-        a[k * n + r] = f[7];
+        a[k * n + r] = f[3 + RISK_NACCIDENT];
       }
     PetscCall(
       WriteDouble(g, "accidents_involving_ship_type", T->ntype, n, a,
@@ -491,28 +559,31 @@ PetscErrorCode RiskReportWriteTable(RiskReport R, FILE *fp)
   if (R->deta == R->deta) fprintf(fp, ", delta eta %+.3f m", (double)R->deta);
   fprintf(fp, ", %s method (%s)", RiskMethodName(R->method), detail);
   if (R->autopilot) fprintf(fp, ", %s autopilot", R->autopilot);
-  fprintf(fp, ", Q = %.0f transits/year, %lld runs, %.1f s\n\n", (double)T->transits_per_year, (long long)R->runs, (double)R->seconds);
-  fprintf(fp, "%-2s %-48s %11s %9s %9s %9s %9s %9s %9s\n", "", "region", "xi", "Lambda N", "Lambda S", "head-on", "overtake", "no-turn", "ground");
-  fprintf(fp, "%-2s %-48s %11s %9s %9s %9s %9s %9s %9s\n", "", "", "(1/yr^2)", "(1/yr)", "(1/yr)", "(acc/yr)", "(acc/yr)", "(acc/yr)", "(acc/yr)");
+  fprintf(fp, ", Q = %.0f transits/year, %lld runs and %lld failure runs, %.1f s\n\n", (double)T->transits_per_year, (long long)R->runs,
+          (long long)R->fail_runs, (double)R->seconds);
+  fprintf(fp, "%-2s %-40s %11s %9s %9s %9s %9s %9s %9s %9s %9s\n", "", "region", "xi", "Lambda N", "Lambda S", "head-on", "overtake", "no-turn",
+          "ground", "drift-gr", "drift-co");
+  fprintf(fp, "%-2s %-40s %11s %9s %9s %9s %9s %9s %9s %9s %9s\n", "", "", "(1/yr^2)", "(1/yr)", "(1/yr)", "(acc/yr)", "(acc/yr)", "(acc/yr)",
+          "(acc/yr)", "(acc/yr)", "(acc/yr)");
   for (PetscInt r = 0; r < R->nreg; r++) {
     const RiskRegionResult *x = &R->res[r];
-    fprintf(fp, "%-2" PetscInt_FMT " %-48.48s %11.4g %9.4g %9.4g %9.3g %9.3g %9.3g %9.3g\n", r, R->region[r].name, (double)x->xi,
-            (double)x->lambda[0], (double)x->lambda[1], (double)x->accidents[RISK_ACCIDENT_HEAD_ON], (double)x->accidents[RISK_ACCIDENT_OVERTAKING],
-            (double)x->accidents[RISK_ACCIDENT_FAILURE_TO_TURN], (double)x->accidents[RISK_ACCIDENT_POWERED_GROUNDING]);
+    fprintf(fp, "%-2" PetscInt_FMT " %-40.40s %11.4g %9.4g %9.4g", r, R->region[r].name, (double)x->xi, (double)x->lambda[0], (double)x->lambda[1]);
+    for (int c = 0; c < RISK_NACCIDENT; c++) fprintf(fp, " %9.3g", (double)x->accidents[c]);
+    fprintf(fp, "\n");
   }
-  fprintf(fp, "%-2s %-48s %11.4g %19.4g %9.3g %9.3g %9.3g %9.3g\n", "", "total", (double)t->xi, (double)t->lambda_sum,
-          (double)t->accidents[RISK_ACCIDENT_HEAD_ON], (double)t->accidents[RISK_ACCIDENT_OVERTAKING],
-          (double)t->accidents[RISK_ACCIDENT_FAILURE_TO_TURN], (double)t->accidents[RISK_ACCIDENT_POWERED_GROUNDING]);
+  fprintf(fp, "%-2s %-40s %11.4g %19.4g", "", "total", (double)t->xi, (double)t->lambda_sum);
+  for (int c = 0; c < RISK_NACCIDENT; c++) fprintf(fp, " %9.3g", (double)t->accidents[c]);
+  fprintf(fp, "\n");
   fprintf(fp, "\nxi/Lambda (whole strait): %.4g; expected accidents per year, all types: %.3g",
           t->lambda_sum > 0 ? (double)(t->xi / t->lambda_sum) : NAN, (double)t->accidents_sum);
   if (t->accidents_sum_ci[0] == t->accidents_sum_ci[0])
     fprintf(fp, " (95 %% interval %.3g to %.3g)", (double)t->accidents_sum_ci[0], (double)t->accidents_sum_ci[1]);
   fprintf(fp, "\n");
   for (PetscInt k = 0; k < T->ntype; k++) {
-    PetscReal f[8];
+    PetscReal f[NTYPEFIG];
     TypeFigures(t, T->type_share[k], f);
     fprintf(fp, "%s %s (%.0f %% of the ships): involved in %.3g accidents a year, xi %.3g, Lambda %.3g\n",
-            k ? "              " : "by ship type:", T->type_name[k], 100 * (double)T->type_share[k], (double)f[7], (double)f[0],
+            k ? "              " : "by ship type:", T->type_name[k], 100 * (double)T->type_share[k], (double)f[3 + RISK_NACCIDENT], (double)f[0],
             (double)(f[1] + f[2]));
   }
   /* rankings */

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The risk study: discretised propagation (the reference method), Monte Carlo and Latin hypercube
    sampling through the same runs, and the casualty model (xi, Lambda, IWRAP-style accidents). */
-#include "bogaz_risk.h"
+#include "risk_impl.h"
 #include "bogaz_support.h"
 
 #include <math.h>
@@ -21,6 +21,7 @@ struct _p_RiskStudy {
   PetscInt    nbend, *bend_region;
   PetscReal  *bend_dist[2];
   RiskRunFn   run;
+  RiskFailFn  fail;
   RiskHullFn  hull;
   void       *ctx;
   RiskMethod  method;
@@ -37,8 +38,19 @@ struct _p_RiskStudy {
      region r, check_id[nregion] + s for station s; zone of (l, id) at [l * nline_all + id] */
   PetscInt *check_id, nline_all, *zone_n, *zone_off;
   PetscReal (*zone_iv)[2];
-  PetscReal     balance[2][3];
-  PetscBool     fit_entrance; /* start each region's runs in the fitted exit state of the previous region */
+  PetscReal balance[2][3];
+  PetscBool fit_entrance; /* start each region's runs in the fitted exit state of the previous region */
+  /* failure runs: branch spacing (m), horizon (s; NAN: the latest tug response, else 1 h), engine-stop
+     delay nodes, whether every run branches (else the runs of the middle error bins, standing for
+     their position bin), the rates set by options (NAN: the traffic's) */
+  PetscReal  fail_spacing, fail_horizon, blackout_rate, steering_rate;
+  PetscInt   fail_ndelay;
+  PetscBool  fail_all;
+  PetscInt64 fail_runs;
+  PetscReal *delay_edge, *delay_mass, *delay_node, ot_speed[2], sog_mean[2];
+  /* per-transit failure figures: [(r * 2 + dir) * RISK_NFIG + q] and per class
+     [((dir * nloa + l) * nregion + r) * RISK_NFIG + q]; accidents per class (GetClassAccidents) */
+  PetscReal    *fail_sum, *fail_class, *class_acc;
   RiskMonitorFn monitor;
   void         *monitor_ctx;
 };
@@ -146,17 +158,22 @@ PetscErrorCode RiskStudyCreate(MPI_Comm comm, RiskStudy *study)
 
   PetscFunctionBegin;
   PetscCall(PetscNew(&S));
-  S->comm     = comm;
-  S->method   = RISK_METHOD_DISCRETE;
-  S->shape    = RISK_SHAPE_LINEAR;
-  S->nloa     = 6;
-  S->nx       = 5;
-  S->neps     = 5;
-  S->ntau     = 3;
-  S->nsamples = 2000;
-  S->seed     = 20031994;
-  S->cell     = 1.0;
-  *study      = S;
+  S->comm          = comm;
+  S->method        = RISK_METHOD_DISCRETE;
+  S->shape         = RISK_SHAPE_LINEAR;
+  S->nloa          = 6;
+  S->nx            = 5;
+  S->neps          = 5;
+  S->ntau          = 3;
+  S->nsamples      = 2000;
+  S->seed          = 20031994;
+  S->cell          = 1.0;
+  S->fail_spacing  = 500;
+  S->fail_horizon  = NAN;
+  S->fail_ndelay   = 2;
+  S->blackout_rate = NAN;
+  S->steering_rate = NAN;
+  *study           = S;
   PetscFunctionReturn(0);
 }
 
@@ -169,6 +186,8 @@ static PetscErrorCode FreeResults(RiskStudy S)
   PetscCall(PetscFree2(S->p_ground_class, S->p_overlap_class));
   PetscCall(PetscFree3(S->loa_edges, S->loa_mass, S->loa_node));
   PetscCall(PetscFree2(S->beam, S->draught));
+  PetscCall(PetscFree3(S->fail_sum, S->fail_class, S->class_acc));
+  PetscCall(PetscFree3(S->delay_edge, S->delay_mass, S->delay_node));
   PetscFunctionReturn(0);
 }
 
@@ -267,6 +286,13 @@ PetscErrorCode RiskStudySetRunner(RiskStudy S, RiskRunFn run, RiskHullFn hull, v
   S->run  = run;
   S->hull = hull;
   S->ctx  = ctx;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStudySetFailureRunner(RiskStudy S, RiskFailFn fail)
+{
+  PetscFunctionBegin;
+  S->fail = fail;
   PetscFunctionReturn(0);
 }
 
@@ -400,7 +426,30 @@ PetscErrorCode RiskStudySetFromOptions(RiskStudy S)
     PetscOptionsBool("-risk_fit_entrance",
                      "start each region in the heading and speed fitted to the previous region's exits (the study's choice) instead of on the route",
                      "RiskStudySetFromOptions", S->fit_entrance, &S->fit_entrance, NULL));
+  PetscCall(PetscOptionsReal("-risk_failure_spacing", "blackouts and steering failures are branched off the runs at lines this far apart, m",
+                             "RiskStudySetFromOptions", S->fail_spacing, &S->fail_spacing, NULL));
+  PetscCall(PetscOptionsReal("-risk_failure_horizon",
+                             "a failure run ends this long after the failure, s (default: the latest tug response, else 3600)",
+                             "RiskStudySetFromOptions", S->fail_horizon, &S->fail_horizon, NULL));
+  PetscCall(PetscOptionsInt("-risk_failure_delay_nodes", "quadrature nodes of the engine-stop delay after a steering failure",
+                            "RiskStudySetFromOptions", S->fail_ndelay, &S->fail_ndelay, NULL));
+  PetscCall(PetscOptionsBool("-risk_failure_all_errors",
+                             "branch failures off every run of the discretised method (default: the runs of the middle pilot-error bins)",
+                             "RiskStudySetFromOptions", S->fail_all, &S->fail_all, NULL));
+  PetscCall(PetscOptionsReal("-risk_blackout_per_hour",
+                             "blackout rate per hour of sailing instead of the traffic file's (e.g. 2.016e-3, the Bosphorus count)",
+                             "RiskStudySetFromOptions", S->blackout_rate, &S->blackout_rate, NULL));
+  PetscCall(PetscOptionsReal("-risk_steering_per_hour", "steering-failure rate per hour of sailing instead of the traffic file's",
+                             "RiskStudySetFromOptions", S->steering_rate, &S->steering_rate, NULL));
   PetscOptionsEnd();
+  PetscCheck(S->fail_spacing > 0, S->comm, PETSC_ERR_ARG_OUTOFRANGE, "-risk_failure_spacing must be positive, got %g", (double)S->fail_spacing);
+  PetscCheck(!(S->fail_horizon <= 0), S->comm, PETSC_ERR_ARG_OUTOFRANGE, "-risk_failure_horizon must be positive, got %g", (double)S->fail_horizon);
+  PetscCheck(S->fail_ndelay >= 1 && S->fail_ndelay <= 16, S->comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-risk_failure_delay_nodes must be 1 to 16, got %" PetscInt_FMT, S->fail_ndelay);
+  PetscCheck(!(S->blackout_rate < 0 || S->blackout_rate > 1), S->comm, PETSC_ERR_ARG_OUTOFRANGE, "-risk_blackout_per_hour %g is not a rate in [0, 1]",
+             (double)S->blackout_rate);
+  PetscCheck(!(S->steering_rate < 0 || S->steering_rate > 1), S->comm, PETSC_ERR_ARG_OUTOFRANGE, "-risk_steering_per_hour %g is not a rate in [0, 1]",
+             (double)S->steering_rate);
   PetscCall(RiskStudySetSamples(S, S->nsamples, S->seed));
   PetscCall(RiskStudySetResolution(S, S->cell));
   PetscFunctionReturn(0);
@@ -493,6 +542,100 @@ static PetscInt RegionZones(RiskStudy S, PetscInt dir, PetscInt r, PetscInt l, P
   return n;
 }
 
+/* E[|V1 - V2| / (V1 V2)] (s/m) for two ships drawn independently from a speed distribution (kn):
+   overtaking comes from the differences of speeds. 64-bin midpoint rule on the distribution. */
+static PetscErrorCode SpeedDifference(const RiskDist *d, PetscReal *e)
+{
+  PetscInt   n;
+  PetscReal *edge, *mass, *node, sum = 0;
+
+  PetscFunctionBegin;
+  PetscCall(RiskDistBins(d, 64, &n, &edge, &mass, &node));
+  for (PetscInt a = 0; a < n; a++)
+    for (PetscInt b = 0; b < n; b++) {
+      PetscReal va = node[a] * BOGAZ_KNOT, vb = node[b] * BOGAZ_KNOT;
+      if (va > 0 && vb > 0) sum += mass[a] * mass[b] * PetscAbsReal(va - vb) / (va * vb);
+    }
+  *e = sum;
+  PetscCall(PetscFree3(edge, mass, node));
+  PetscFunctionReturn(0);
+}
+
+/* The failure model's derived quantities: rates set by options, the horizon, the engine-stop delay
+   nodes, the speed-difference factors of overtaking. */
+static PetscErrorCode SetUpFailures(RiskStudy S)
+{
+  RiskTraffic  *T = &S->traffic;
+  RiskFailures *F = &T->failures;
+  PetscInt      n;
+
+  PetscFunctionBegin;
+  if (S->blackout_rate == S->blackout_rate) F->blackout_per_hour = S->blackout_rate;
+  if (S->steering_rate == S->steering_rate) F->steering_per_hour = S->steering_rate;
+  S->ot_speed[0] = S->ot_speed[1] = NAN;
+  for (int dir = 0; dir < 2; dir++) {
+    S->sog_mean[dir] = T->speed_kn[dir] * BOGAZ_KNOT;
+    if (T->have_sog) {
+      PetscInt   nb;
+      PetscReal *e, *m, *x;
+      PetscCall(SpeedDifference(&T->sog_kn[dir], &S->ot_speed[dir]));
+      PetscCall(RiskDistBins(&T->sog_kn[dir], 64, &nb, &e, &m, &x));
+      S->sog_mean[dir] = 0;
+      for (PetscInt k = 0; k < nb; k++) S->sog_mean[dir] += m[k] * x[k] * BOGAZ_KNOT;
+      PetscCall(PetscFree3(e, m, x));
+    }
+  }
+  if (!F->have) PetscFunctionReturn(0);
+  PetscCall(RiskDistBins(&F->engine_stop_s, S->fail_ndelay, &n, &S->delay_edge, &S->delay_mass, &S->delay_node));
+  S->fail_ndelay = n;
+  PetscFunctionReturn(0);
+}
+
+/* The horizon of a failure run: until the latest tug response (then every ship is held), else an
+   hour. */
+static PetscReal FailureHorizon(RiskStudy S)
+{
+  const RiskFailures *F = &S->traffic.failures;
+  if (S->fail_horizon == S->fail_horizon) return S->fail_horizon;
+  return F->tug ? F->tug_response_s.hi : 3600;
+}
+
+/* The failure site of region r for direction dir (chainage has room for the region's lines). */
+static void FailureSite(RiskStudy S, PetscInt dir, PetscInt r, PetscReal chainage[], PetscInt bend[], PetscReal bdist[], RiskFailureSite *site)
+{
+  const RiskTraffic *T = &S->traffic;
+  const RiskLine    *lines[MAXLINE];
+  PetscInt           nline = RegionLines(S, dir, r, lines), other = 1 - dir, nb = 0;
+  PetscReal          beam = 0;
+
+  memset(site, 0, sizeof(*site));
+  for (PetscInt k = 0; k < nline; k++) chainage[k] = lines[k]->chainage;
+  for (PetscInt b = 0; b < S->nbend; b++)
+    if (S->bend_region[b] == r) {
+      bend[nb]    = b;
+      bdist[nb++] = S->bend_dist[dir][b];
+    }
+  for (PetscInt l = 0; l < S->nloa; l++) beam += S->loa_mass[l] * S->beam[l];
+  site->traffic    = T;
+  site->fail       = S->fail;
+  site->ctx        = S->ctx;
+  site->dir        = dir;
+  site->region     = r;
+  site->spacing    = S->fail_spacing;
+  site->horizon    = FailureHorizon(S);
+  site->ndelay     = S->fail_ndelay;
+  site->delay_node = S->delay_node;
+  site->delay_mass = S->delay_mass;
+  site->chainage   = chainage;
+  site->chainage0  = S->station[dir == RISK_NORTH ? r : r + 1].chainage;
+  site->nbend      = nb;
+  site->bend       = bend;
+  site->bend_dist  = bdist;
+  site->other_beam = beam;
+  site->other_sog  = S->sog_mean[other];
+  site->other_rate = T->transits_per_year * T->share[other] / BOGAZ_SECONDS_PER_YEAR;
+}
+
 static PetscErrorCode SetUpClasses(RiskStudy S)
 {
   PetscInt n;
@@ -505,7 +648,10 @@ static PetscErrorCode SetUpClasses(RiskStudy S)
   for (PetscInt l = 0; l < n; l++) PetscCall(S->hull(S->ctx, S->loa_node[l], &S->beam[l], &S->draught[l]));
   PetscCall(PetscCalloc1(S->nregion, &S->res));
   PetscCall(PetscCalloc2(2 * n * S->nregion, &S->p_ground_class, n * n * S->nregion, &S->p_overlap_class));
+  PetscCall(PetscCalloc3(2 * S->nregion * RISK_NFIG, &S->fail_sum, 2 * n * S->nregion * RISK_NFIG, &S->fail_class,
+                         2 * n * S->nregion * RISK_NACCIDENT, &S->class_acc));
   PetscCall(SetUpZones(S));
+  PetscCall(SetUpFailures(S));
   PetscFunctionReturn(0);
 }
 
@@ -516,8 +662,11 @@ static PetscInt ClassOf(RiskStudy S, PetscReal loa)
   return S->nloa - 1;
 }
 
-/* Record of one run: x on each line, contact flag, contact line, exit heading, exit sog, mean sog. */
-#define RECLEN(nl) ((nl) + 5)
+/* Record of one run: x on each line, contact flag, contact line, exit heading, exit sog, mean sog,
+   the failure figures (RISK_NFIG, NAN where the run made no failure runs) and the failure runs
+   made. */
+#define RECLEN(nl) ((nl) + 6 + RISK_NFIG)
+#define RECFIG(nl) ((nl) + 5)
 
 static void PackRun(const RiskRun *run, PetscInt nl, PetscReal *rec)
 {
@@ -527,6 +676,34 @@ static void PackRun(const RiskRun *run, PetscInt nl, PetscReal *rec)
   rec[nl + 2] = run->exit_heading;
   rec[nl + 3] = run->exit_stw;
   rec[nl + 4] = run->mean_sog;
+  for (PetscInt q = 0; q <= RISK_NFIG; q++) rec[RECFIG(nl) + q] = q < RISK_NFIG ? NAN : 0;
+}
+
+/* Whether the failures are sailed at all, and whether the discretised method's run (a, b) of the
+   error bins branches failures: every run, or those of the middle bins. */
+static PetscBool Failing(RiskStudy S) { return (PetscBool)(S->fail != NULL); }
+static PetscBool FailingRun(RiskStudy S, PetscInt a, PetscInt b, PetscInt ne, PetscInt nt)
+{
+  return (PetscBool)(Failing(S) && (S->fail_all || (a == ne / 2 && b == nt / 2)));
+}
+
+/* The failure figures of a run into its record (on the rank that made the run). */
+static PetscErrorCode RunFailures(RiskStudy S, PetscInt dir, PetscInt r, PetscReal loa, PetscReal eps, PetscReal tau, const RiskRun *run,
+                                  const PetscReal *u, PetscInt nl, PetscReal *rec)
+{
+  RiskFailureSite site;
+  PetscReal       chainage[MAXLINE], *bdist, T, B;
+  PetscInt       *bend;
+  PetscInt64      nfail = 0;
+
+  PetscFunctionBegin;
+  PetscCall(PetscMalloc2(S->nbend + 1, &bend, S->nbend + 1, &bdist));
+  FailureSite(S, dir, r, chainage, bend, bdist, &site);
+  PetscCall(S->hull(S->ctx, loa, &B, &T));
+  PetscCall(RiskFailureRunFigures(&site, loa, eps, tau, T, run, u, &rec[RECFIG(nl)], &nfail));
+  rec[RECFIG(nl) + RISK_NFIG] = (PetscReal)nfail;
+  PetscCall(PetscFree2(bend, bdist));
+  PetscFunctionReturn(0);
 }
 
 /* Every entry of buf was written by exactly one rank (the others hold 0), so the sum is exact
@@ -569,8 +746,20 @@ static PetscErrorCode CasualtyRegion(RiskStudy S, PetscInt r, RiskDensity **dens
         PetscReal qi = Q[0] * pn / BOGAZ_SECONDS_PER_YEAR, qj = Q[1] * ps / BOGAZ_SECONDS_PER_YEAR;
         ho += R->length * (qi / sog[0][l]) * (qj / sog[1][m]) * (sog[0][l] + sog[1][m]) * (pg / (pn * ps)) * BOGAZ_SECONDS_PER_YEAR;
       }
-      /* overtaking within each direction: the faster class catches the slower */
-      if (m > l)
+      /* overtaking within each direction from the traffic's speeds over ground: a pair of ships
+         drawn from the distribution, the faster catching the slower, E[(V1 - V2)+ / (V1 V2)] =
+         ot_speed / 2 for each ordered pair of classes, so ot_speed for l < m and half of it for l = m */
+      if (S->traffic.have_sog && m >= l)
+        for (int dir = 0; dir < 2; dir++) {
+          PetscReal po = 0;
+          if (pn == 0 || ps == 0) continue;
+          for (PetscInt k = 0; k < nc; k++) po += RiskDensityOverlap(dens[dir][l][k], dens[dir][m][k], d);
+          po /= nc;
+          ot[dir] += (m == l ? 0.5 : 1.0) * R->length * (Q[dir] * pn / BOGAZ_SECONDS_PER_YEAR) * (Q[dir] * ps / BOGAZ_SECONDS_PER_YEAR) *
+                     S->ot_speed[dir] * (po / (pn * ps)) * BOGAZ_SECONDS_PER_YEAR;
+        }
+      /* version 1 traffic (one calm-water speed a direction): the faster class catches the slower */
+      if (!S->traffic.have_sog && m > l)
         for (int dir = 0; dir < 2; dir++) {
           PetscReal dv = PetscAbsReal(sog[dir][l] - sog[dir][m]), po = 0;
           if (!(sog[dir][l] > 0 && sog[dir][m] > 0) || pn == 0 || ps == 0) continue;
@@ -588,31 +777,40 @@ static PetscErrorCode CasualtyRegion(RiskStudy S, PetscInt r, RiskDensity **dens
   PetscFunctionReturn(0);
 }
 
-/* Category I and II grounding and the accident totals of a region. */
-static void Accidents(RiskStudy S, PetscInt r, PetscReal *sogmean, RiskRegionResult *res)
+/* Grounding (categories I and II), the failures' accidents and the totals of a region. fs holds the
+   region's per-transit failure figures, fs[dir * RISK_NFIG + q]. */
+static void Accidents(RiskStudy S, PetscInt r, const PetscReal *fs, RiskRegionResult *res)
 {
-  const RiskTraffic *T    = &S->traffic;
-  PetscReal          Q[2] = {T->transits_per_year * T->share[0], T->transits_per_year * T->share[1]}, bend = 0;
+  const RiskTraffic *T     = &S->traffic;
+  PetscReal          Q[2]  = {T->transits_per_year * T->share[0], T->transits_per_year * T->share[1]};
+  PetscBool          drift = (PetscBool)(Failing(S) && T->failures.have);
+  (void)r;
   for (int dir = 0; dir < 2; dir++) {
-    res->lambda[dir] = Q[dir] * res->p_ground[dir];
-    for (PetscInt b = 0; b < S->nbend; b++) {
-      PetscReal a = sogmean[dir] * T->check_interval_s; /* distance between position checks */
-      if (S->bend_region[b] != r || !(a > 0)) continue;
-      /* IWRAP category II: failure to turn, with the powered-grounding causation factor */
-      bend += T->causation[RISK_CAUSE_POWERED_GROUNDING] * Q[dir] * exp(-S->bend_dist[dir][b] / a);
-    }
+    PetscReal *a                       = res->accidents_dir[dir];
+    res->lambda[dir]                   = Q[dir] * res->p_ground[dir];
+    a[RISK_ACCIDENT_HEAD_ON]           = NAN;
+    a[RISK_ACCIDENT_OVERTAKING]        = T->causation[RISK_CAUSE_OVERTAKING] * res->overtaking_candidates[dir];
+    a[RISK_ACCIDENT_POWERED_GROUNDING] = T->causation[RISK_CAUSE_POWERED_GROUNDING] * res->lambda[dir];
+    /* IWRAP category II, sailed: the causation factor is the chance that the turn is missed, the
+       run the chance that no position check catches it in time */
+    a[RISK_ACCIDENT_FAILURE_TO_TURN] =
+      Failing(S) ? T->causation[RISK_CAUSE_POWERED_GROUNDING] * Q[dir] * fs[dir * RISK_NFIG + RISK_FIG_NO_TURN] : NAN;
+    a[RISK_ACCIDENT_DRIFT_GROUNDING] = drift ? Q[dir] * (fs[dir * RISK_NFIG + RISK_FIG_BLACKOUT] + fs[dir * RISK_NFIG + RISK_FIG_STEERING]) : NAN;
+    a[RISK_ACCIDENT_DRIFT_COLLISION] =
+      drift ? T->causation[RISK_CAUSE_DRIFT_COLLISION] * Q[dir] * fs[dir * RISK_NFIG + RISK_FIG_DRIFT_COLLISION] : NAN;
   }
-  res->accidents[RISK_ACCIDENT_HEAD_ON]    = T->causation[RISK_CAUSE_HEAD_ON] * res->head_on_candidates;
-  res->accidents[RISK_ACCIDENT_OVERTAKING] = T->causation[RISK_CAUSE_OVERTAKING] * (res->overtaking_candidates[0] + res->overtaking_candidates[1]);
-  res->accidents[RISK_ACCIDENT_FAILURE_TO_TURN]   = bend;
-  res->accidents[RISK_ACCIDENT_POWERED_GROUNDING] = T->causation[RISK_CAUSE_POWERED_GROUNDING] * (res->lambda[0] + res->lambda[1]);
-  res->lambda_sum                                 = res->lambda[0] + res->lambda[1];
-  res->accidents_sum                              = res->accidents[0] + res->accidents[1] + res->accidents[2] + res->accidents[3];
+  res->accidents[RISK_ACCIDENT_HEAD_ON] = T->causation[RISK_CAUSE_HEAD_ON] * res->head_on_candidates;
+  for (int c = 1; c < RISK_NACCIDENT; c++) res->accidents[c] = res->accidents_dir[0][c] + res->accidents_dir[1][c];
+  res->lambda_sum    = res->lambda[0] + res->lambda[1];
+  res->accidents_sum = 0;
+  for (int c = 0; c < RISK_NACCIDENT; c++)
+    if (res->accidents[c] == res->accidents[c]) res->accidents_sum += res->accidents[c];
 }
 
 /* Collision, grounding and accident figures of region r from the densities dd[dir][l][k] and the
-   mean speeds over ground sog[dir][l * nregion + r]; res->p_ground must be set. */
-static PetscErrorCode RegionFigures(RiskStudy S, PetscInt r, RiskDensity **dd[2], PetscReal *sog[2], RiskRegionResult *res)
+   mean speeds over ground sog[dir][l * nregion + r], and the failure figures fs (as Accidents);
+   res->p_ground must be set. */
+static PetscErrorCode RegionFigures(RiskStudy S, PetscInt r, RiskDensity **dd[2], PetscReal *sog[2], const PetscReal *fs, RiskRegionResult *res)
 {
   PetscInt   nl = S->nloa, nreg = S->nregion;
   PetscReal *sg[2], sgn[2], sgm[2] = {0, 0}, wm[2] = {0, 0};
@@ -630,7 +828,8 @@ static PetscErrorCode RegionFigures(RiskStudy S, PetscInt r, RiskDensity **dd[2]
   sgn[0] = wm[0] > 0 ? sgm[0] / wm[0] : NAN;
   sgn[1] = wm[1] > 0 ? sgm[1] / wm[1] : NAN;
   PetscCall(CasualtyRegion(S, r, dd, sg, res));
-  Accidents(S, r, sgn, res);
+  (void)sgn;
+  Accidents(S, r, fs, res);
   PetscCall(PetscFree2(sg[0], sg[1]));
   PetscFunctionReturn(0);
 }
@@ -796,9 +995,12 @@ static PetscErrorCode DiscreteRuns(RiskStudy S, PetscInt dir, PetscInt r, PetscI
       PetscCall(S->run(S->ctx, dir, r, S->loa_node[l], B->node[j], hd, sp, E->ex[a], E->tx[b], &run));
     }
     PackRun(&run, nline, &(*rec)[i * RECLEN(nline)]);
+    if (FailingRun(S, a, b, ne, nt))
+      PetscCall(RunFailures(S, dir, r, S->loa_node[l], E->ex[a], E->tx[b], &run, NULL, nline, &(*rec)[i * RECLEN(nline)]));
   }
   PetscCall(ShareRecords(S, *rec, nrun * RECLEN(nline)));
   for (PetscInt j = 0; j < B->n; j++) S->runs += B->mass[j] > 0 ? ne * nt : 0;
+  for (PetscInt i = 0; i < nrun; i++) S->fail_runs += (PetscInt64)(*rec)[i * RECLEN(nline) + RECFIG(nline) + RISK_NFIG];
   PetscFunctionReturn(0);
 }
 
@@ -910,6 +1112,14 @@ static PetscErrorCode Recombine(RiskStudy S, PetscInt dir, PetscInt r, PetscInt 
       *sw += xq[j] * em[a] * tm[b];
       *ssog += xq[j] * em[a] * tm[b] * R[nline + 4];
     }
+    if (R[RECFIG(nline)] == R[RECFIG(nline)]) {
+      /* a run of the middle error bins stands for its whole position bin */
+      PetscReal wr = S->fail_all ? xq[j] * em[a] * tm[b] : xq[j];
+      for (PetscInt q = 0; q < RISK_NFIG; q++) {
+        S->fail_sum[(r * 2 + dir) * RISK_NFIG + q] += wr * R[RECFIG(nline) + q];
+        S->fail_class[((dir * S->nloa + l) * S->nregion + r) * RISK_NFIG + q] += wr * R[RECFIG(nline) + q];
+      }
+    }
   }
   PetscFunctionReturn(0);
 }
@@ -973,7 +1183,7 @@ static PetscErrorCode DiscreteFigures(RiskStudy S, RiskDensity ***dens, PetscRea
   PetscFunctionBegin;
   for (PetscInt r = 0; r < nreg; r++) {
     RiskDensity **dd[2] = {dens[r], dens[nreg + r]};
-    PetscCall(RegionFigures(S, r, dd, sog, &S->res[r]));
+    PetscCall(RegionFigures(S, r, dd, sog, &S->fail_sum[r * 2 * RISK_NFIG], &S->res[r]));
     S->res[r].xi_ci[0] = S->res[r].xi_ci[1] = NAN;
     for (int dir = 0; dir < 2; dir++) S->res[r].lambda_ci[dir][0] = S->res[r].lambda_ci[dir][1] = NAN;
     for (int c = 0; c < RISK_NACCIDENT; c++) S->res[r].accidents_ci[c][0] = S->res[r].accidents_ci[c][1] = NAN;
@@ -1072,7 +1282,10 @@ static PetscErrorCode AddFigures(RiskRegionResult *dst, const RiskRegionResult *
     dst->lambda[dir] += src->lambda[dir];
     dst->overtaking_candidates[dir] += src->overtaking_candidates[dir];
   }
-  for (int c = 0; c < RISK_NACCIDENT; c++) dst->accidents[c] += src->accidents[c];
+  for (int c = 0; c < RISK_NACCIDENT; c++) {
+    dst->accidents[c] += src->accidents[c];
+    for (int dir = 0; dir < 2; dir++) dst->accidents_dir[dir][c] += src->accidents_dir[dir][c];
+  }
   dst->lambda_sum += src->lambda_sum;
   dst->accidents_sum += src->accidents_sum;
   PetscFunctionReturn(0);
@@ -1098,6 +1311,7 @@ static PetscErrorCode SumFigures(RiskStudy S)
 typedef struct {
   RiskDensity ***dens[NBATCH];
   PetscReal     *pg[NBATCH], *sogsum[2], *sogw[2];
+  PetscReal     *fail[NBATCH]; /* failure figures, as the study's fail_sum */
 } SampleTally;
 
 /* The runs of samples c0 .. c0 + nc - 1 of a direction that fall to this rank, region after region
@@ -1131,6 +1345,15 @@ static PetscErrorCode SampleRuns(RiskStudy S, int dir, const PetscInt *perm, Pet
       PetscCall(PetscMemzero(&run, sizeof(run)));
       PetscCall(S->run(S->ctx, dir, r, loa, x, hd, sg, eps, tau, &run));
       PackRun(&run, nline, R);
+      if (Failing(S)) {
+        /* the failure's time, mode and delay, and the hold at each bend: plain draws of their own
+           streams (not stratified) */
+        PetscReal *u;
+        PetscCall(PetscMalloc1(3 + S->nbend + 1, &u));
+        for (PetscInt q = 0; q < 3 + S->nbend; q++) u[q] = Uniform(S->seed, 700000 + 1000 * (PetscInt64)dir + step, (PetscInt64)i * 4096 + q);
+        PetscCall(RunFailures(S, dir, r, loa, eps, tau, &run, u, nline, R));
+        PetscCall(PetscFree(u));
+      }
       if (run.contact || !(R[nline - 1] == R[nline - 1])) break; /* the later regions are never read */
       x = R[nline - 1];
       if (S->fit_entrance) {
@@ -1181,6 +1404,13 @@ static PetscErrorCode SampleTallyAdd(RiskStudy S, int dir, PetscInt c0, PetscInt
         St->sogsum[dir][l * nreg + r] += R[nline + 4];
         St->sogw[dir][l * nreg + r] += 1;
       }
+      S->fail_runs += (PetscInt64)R[RECFIG(nline) + RISK_NFIG];
+      if (R[RECFIG(nline)] == R[RECFIG(nline)])
+        for (PetscInt q = 0; q < RISK_NFIG; q++) {
+          St->fail[b][(r * 2 + dir) * RISK_NFIG + q] += w * R[RECFIG(nline) + q];
+          S->fail_sum[(r * 2 + dir) * RISK_NFIG + q] += w * R[RECFIG(nline) + q];
+          S->fail_class[((dir * nl + l) * nreg + r) * RISK_NFIG + q] += w * R[RECFIG(nline) + q];
+        }
       if (done) {
         St->pg[b][dir * nreg + r] += w;
         S->p_ground_class[(dir * nl + l) * nreg + r] += w;
@@ -1245,7 +1475,7 @@ static PetscErrorCode SampledRegionFigures(RiskStudy S, PetscInt r, PetscReal ce
     res->p_ground[dir] = 0;
     for (int b = 0; b < NBATCH; b++) res->p_ground[dir] += St->pg[b][dir * nreg + r];
   }
-  PetscCall(RegionFigures(S, r, all, St->sogsum, res));
+  PetscCall(RegionFigures(S, r, all, St->sogsum, &S->fail_sum[r * 2 * RISK_NFIG], res));
   for (int b = 0; b < NBATCH; b++) {
     RiskDensity **db[2] = {St->dens[b][r], St->dens[b][nreg + r]};
     PetscCall(PetscMemzero(&batch[b], sizeof(batch[b])));
@@ -1262,7 +1492,9 @@ static PetscErrorCode SampledRegionFigures(RiskStudy S, PetscInt r, PetscReal ce
       PetscReal *keep;
       PetscCall(PetscMalloc1(nl * nl * nreg, &keep));
       PetscCall(PetscArraycpy(keep, S->p_overlap_class, nl * nl * nreg));
-      PetscCall(RegionFigures(S, r, all, St->sogsum, &batch[b]));
+      PetscReal fb[2 * RISK_NFIG];
+      for (PetscInt q = 0; q < 2 * RISK_NFIG; q++) fb[q] = NBATCH * St->fail[b][r * 2 * RISK_NFIG + q];
+      PetscCall(RegionFigures(S, r, all, St->sogsum, fb, &batch[b]));
       PetscCall(PetscArraycpy(S->p_overlap_class, keep, nl * nl * nreg));
       PetscCall(PetscFree(keep));
     }
@@ -1295,6 +1527,7 @@ static PetscErrorCode RunSampled(RiskStudy S)
   for (int b = 0; b < NBATCH; b++) {
     PetscCall(DensitiesCreate(S, cell, &St.dens[b]));
     PetscCall(PetscCalloc1(2 * nreg, &St.pg[b]));
+    PetscCall(PetscCalloc1(2 * nreg * RISK_NFIG, &St.fail[b]));
   }
   PetscCall(PetscCalloc4(nl * nreg, &St.sogsum[0], nl * nreg, &St.sogsum[1], nl * nreg, &St.sogw[0], nl * nreg, &St.sogw[1]));
   for (int dir = 0; dir < 2; dir++) {
@@ -1327,6 +1560,7 @@ static PetscErrorCode RunSampled(RiskStudy S)
   for (int b = 0; b < NBATCH; b++) {
     PetscCall(DensitiesDestroy(S, &St.dens[b]));
     PetscCall(PetscFree(St.pg[b]));
+    PetscCall(PetscFree(St.fail[b]));
   }
   PetscCall(PetscFree4(St.sogsum[0], St.sogsum[1], St.sogw[0], St.sogw[1]));
   PetscCall(PetscFree(off));
@@ -1386,6 +1620,28 @@ static PetscErrorCode CheckMemory(RiskStudy S)
   PetscFunctionReturn(0);
 }
 
+/* The accidents of each LOA class's ships, for the types sailed one ship at a time. */
+static PetscErrorCode ClassAccidents(RiskStudy S)
+{
+  const RiskTraffic *T  = &S->traffic;
+  PetscInt           nl = S->nloa, nreg = S->nregion;
+  PetscBool          drift = (PetscBool)(Failing(S) && T->failures.have);
+
+  PetscFunctionBegin;
+  for (int dir = 0; dir < 2; dir++)
+    for (PetscInt l = 0; l < nl; l++)
+      for (PetscInt r = 0; r < nreg; r++) {
+        PetscReal       *a = &S->class_acc[((dir * nl + l) * nreg + r) * RISK_NACCIDENT];
+        const PetscReal *f = &S->fail_class[((dir * nl + l) * nreg + r) * RISK_NFIG], Q = T->transits_per_year * T->share[dir];
+        a[RISK_ACCIDENT_HEAD_ON] = a[RISK_ACCIDENT_OVERTAKING] = NAN;
+        a[RISK_ACCIDENT_POWERED_GROUNDING] = T->causation[RISK_CAUSE_POWERED_GROUNDING] * Q * S->p_ground_class[(dir * nl + l) * nreg + r];
+        a[RISK_ACCIDENT_FAILURE_TO_TURN]   = Failing(S) ? T->causation[RISK_CAUSE_POWERED_GROUNDING] * Q * f[RISK_FIG_NO_TURN] : NAN;
+        a[RISK_ACCIDENT_DRIFT_GROUNDING]   = drift ? Q * (f[RISK_FIG_BLACKOUT] + f[RISK_FIG_STEERING]) : NAN;
+        a[RISK_ACCIDENT_DRIFT_COLLISION]   = drift ? T->causation[RISK_CAUSE_DRIFT_COLLISION] * Q * f[RISK_FIG_DRIFT_COLLISION] : NAN;
+      }
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode RiskStudyRun(RiskStudy S)
 {
   PetscFunctionBegin;
@@ -1395,11 +1651,13 @@ PetscErrorCode RiskStudyRun(RiskStudy S)
   PetscCall(SetUpClasses(S));
   PetscCall(CheckMemory(S));
   PetscCall(PetscMemzero(S->balance, sizeof(S->balance)));
-  S->runs = 0;
+  S->runs      = 0;
+  S->fail_runs = 0;
   if (S->method == RISK_METHOD_DISCRETE) {
     PetscCall(RunDiscrete(S));
     PetscCall(SumFigures(S));
   } else PetscCall(RunSampled(S));
+  PetscCall(ClassAccidents(S));
   /* the per-class grounding probabilities are per transit of the whole direction: they add up to
      the region's */
   PetscFunctionReturn(0);
@@ -1441,5 +1699,20 @@ PetscErrorCode RiskStudyGetRunCount(RiskStudy S, PetscInt64 *runs)
 {
   PetscFunctionBegin;
   *runs = S->runs;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStudyGetClassAccidents(RiskStudy S, PetscInt *nloa, const PetscReal **acc)
+{
+  PetscFunctionBegin;
+  if (nloa) *nloa = S->nloa;
+  if (acc) *acc = S->class_acc;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RiskStudyGetFailureRunCount(RiskStudy S, PetscInt64 *runs)
+{
+  PetscFunctionBegin;
+  *runs = S->fail_runs;
   PetscFunctionReturn(0);
 }

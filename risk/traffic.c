@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Traffic description: JSON reader with validation, and the 1-D distributions it is made of. */
 #include "bogaz_risk.h"
+#include "bogaz_support.h"
 
 #include <cjson/cJSON.h>
 #include <math.h>
@@ -185,13 +186,117 @@ static PetscErrorCode ReadDist(cJSON *obj, const char file[], const char where[]
   PetscFunctionReturn(0);
 }
 
-static const char *const cause_names[RISK_NCAUSE]       = {"head_on", "overtaking", "crossing_bend", "powered_grounding"};
-static const char *const accident_names[RISK_NACCIDENT] = {"head_on", "overtaking", "failure_to_turn", "powered_grounding"};
+static const char *const cause_names[RISK_NCAUSE]       = {"head_on", "overtaking", "crossing_bend", "powered_grounding", "drift_collision"};
+static const char *const accident_names[RISK_NACCIDENT] = {"head_on",           "overtaking",      "failure_to_turn",
+                                                           "powered_grounding", "drift_grounding", "drift_collision"};
 
 const char *RiskCauseName(RiskCause c) { return c >= 0 && c < RISK_NCAUSE ? cause_names[c] : "unknown"; }
 const char *RiskAccidentName(RiskAccident a) { return a >= 0 && a < RISK_NACCIDENT ? accident_names[a] : "unknown"; }
 
 static cJSON *Member(cJSON *o, const char key[]) { return cJSON_GetObjectItemCaseSensitive(o, key); }
+
+/* Every figure of the failures and speeds says where it comes from: a non-empty "source". */
+static PetscErrorCode Source(cJSON *obj, const char file[], const char where[])
+{
+  cJSON *s = Member(obj, "source");
+
+  PetscFunctionBegin;
+  PetscCheck(cJSON_IsString(s) && s->valuestring[0], PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+             "%s: %s.source (where the figures come from) is missing", file, where);
+  PetscFunctionReturn(0);
+}
+
+/* An object member {"value": x, "source": "..."} with x in [lo, hi]. */
+static PetscErrorCode Sourced(cJSON *obj, const char file[], const char where[], const char key[], PetscReal lo, PetscReal hi, PetscReal *x)
+{
+  cJSON *v = Member(obj, key);
+  char   w[256];
+
+  PetscFunctionBegin;
+  PetscCall(PetscSNPrintf(w, sizeof(w), "%s.%s", where, key));
+  PetscCheck(cJSON_IsObject(v), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: %s must be an object {\"value\", \"source\"}", file, w);
+  PetscCall(Number(v, file, w, "value", PETSC_TRUE, 0, x));
+  PetscCheck(*x >= lo && *x <= hi, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: %s.value = %g is outside [%g, %g]", file, w, (double)*x,
+             (double)lo, (double)hi);
+  PetscCall(Source(v, file, w));
+  PetscFunctionReturn(0);
+}
+
+/* A distribution member with its source. */
+static PetscErrorCode SourcedDist(cJSON *obj, const char file[], const char where[], const char key[], PetscReal lo, PetscReal hi, RiskDist *d)
+{
+  char w[256];
+
+  PetscFunctionBegin;
+  PetscCall(PetscSNPrintf(w, sizeof(w), "%s.%s", where, key));
+  PetscCall(ReadDist(Member(obj, key), file, w, lo, hi, d));
+  PetscCall(Source(Member(obj, key), file, w));
+  PetscFunctionReturn(0);
+}
+
+/* "failures" (format version 2): rates, the rudder failure modes, the delays and how a disabled ship
+   is stopped (see RiskFailures and the README). */
+static PetscErrorCode ReadFailures(cJSON *o, const char file[], RiskFailures *F)
+{
+  cJSON *m;
+
+  PetscFunctionBegin;
+  PetscCheck(cJSON_IsObject(o), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: failures (rates and stopping of disabled ships) is missing", file);
+  F->have = PETSC_TRUE;
+  PetscCall(Sourced(o, file, "failures", "blackout_per_hour", 0, 1, &F->blackout_per_hour));
+  PetscCall(Sourced(o, file, "failures", "steering_per_hour", 0, 1, &F->steering_per_hour));
+  m = Member(o, "steering_modes");
+  PetscCheck(cJSON_IsObject(m), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+             "%s: failures.steering_modes {\"stuck\", \"hard_over_port\", \"hard_over_starboard\", \"source\"} is missing", file);
+  {
+    const char *key[3] = {"stuck", "hard_over_port", "hard_over_starboard"};
+    PetscReal   sum    = 0;
+    for (int k = 0; k < 3; k++) {
+      PetscCall(Number(m, file, "failures.steering_modes", key[k], PETSC_TRUE, 0, &F->steering_share[k]));
+      PetscCheck(F->steering_share[k] >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: failures.steering_modes.%s is negative", file, key[k]);
+      sum += F->steering_share[k];
+    }
+    PetscCheck(PetscAbsReal(sum - 1) <= 1e-6, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: failures.steering_modes sum to %.9g, not 1", file,
+               (double)sum);
+    PetscCall(Source(m, file, "failures.steering_modes"));
+  }
+  PetscCall(SourcedDist(o, file, "failures", "engine_stop_s", 0, 3600, &F->engine_stop_s));
+  m = Member(o, "repair_time_h");
+  PetscCheck(cJSON_IsObject(m), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+             "%s: failures.repair_time_h {\"type\": \"lognormal\", \"s\", \"loc\", \"scale\", \"source\"} is missing", file);
+  {
+    cJSON *t = Member(m, "type");
+    PetscCheck(cJSON_IsString(t) && !strcmp(t->valuestring, "lognormal"), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+               "%s: failures.repair_time_h.type must be \"lognormal\"", file);
+  }
+  PetscCall(Number(m, file, "failures.repair_time_h", "s", PETSC_TRUE, 0, &F->repair_s));
+  PetscCall(Number(m, file, "failures.repair_time_h", "loc", PETSC_TRUE, 0, &F->repair_loc_h));
+  PetscCall(Number(m, file, "failures.repair_time_h", "scale", PETSC_TRUE, 0, &F->repair_scale_h));
+  PetscCheck(F->repair_s > 0, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: failures.repair_time_h.s must be positive, got %g", file,
+             (double)F->repair_s);
+  PetscCheck(F->repair_loc_h >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: failures.repair_time_h.loc must not be negative, got %g", file,
+             (double)F->repair_loc_h);
+  PetscCheck(F->repair_scale_h > 0, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: failures.repair_time_h.scale must be positive, got %g", file,
+             (double)F->repair_scale_h);
+  PetscCall(Source(m, file, "failures.repair_time_h"));
+  m = Member(o, "anchoring");
+  PetscCheck(cJSON_IsObject(m), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: failures.anchoring is missing", file);
+  PetscCall(Sourced(m, file, "failures.anchoring", "probability", 0, 1, &F->anchor_probability));
+  PetscCall(Sourced(m, file, "failures.anchoring", "max_depth_per_draught", 0, 100, &F->anchor_depth_per_draught));
+  PetscCall(Sourced(m, file, "failures.anchoring", "max_speed_over_ground_kn", 0, 30, &F->anchor_max_sog));
+  F->anchor_max_sog *= BOGAZ_KNOT;
+  PetscCall(SourcedDist(m, file, "failures.anchoring", "delay_s", 0, 3600, &F->anchor_delay_s));
+  m = Member(o, "tug_response_s");
+  if (cJSON_IsString(m) && !strcmp(m->valuestring, "none")) F->tug = PETSC_FALSE;
+  else {
+    F->tug = PETSC_TRUE;
+    PetscCall(SourcedDist(o, file, "failures", "tug_response_s", 0, 7200, &F->tug_response_s));
+  }
+  m = Member(o, "windage");
+  PetscCheck(cJSON_IsBool(m), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: failures.windage must be true or false", file);
+  F->windage = cJSON_IsTrue(m) ? PETSC_TRUE : PETSC_FALSE;
+  PetscFunctionReturn(0);
+}
 
 PetscErrorCode RiskTrafficLoad(const char path[], RiskTraffic *T)
 {
@@ -227,8 +332,8 @@ PetscErrorCode RiskTrafficLoad(const char path[], RiskTraffic *T)
   PetscCheck(cJSON_IsString(t) && !strcmp(t->valuestring, "bogaz-traffic"), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
              "%s: \"format\" must be \"bogaz-traffic\"", path);
   PetscCall(Number(root, path, "(top)", "format_version", PETSC_TRUE, 0, &ver));
-  PetscCheck(ver == RISK_TRAFFIC_FORMAT_VERSION, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
-             "%s: traffic format version %g, this build reads version %d", path, (double)ver, RISK_TRAFFIC_FORMAT_VERSION);
+  PetscCheck(ver == 1 || ver == RISK_TRAFFIC_FORMAT_VERSION, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+             "%s: traffic format version %g, this build reads versions 1 to %d", path, (double)ver, RISK_TRAFFIC_FORMAT_VERSION);
   t = Member(root, "name");
   PetscCall(PetscStrncpy(T->name, cJSON_IsString(t) ? t->valuestring : "", sizeof(T->name)));
   PetscCall(Number(root, path, "(top)", "transits_per_year", PETSC_TRUE, 0, &T->transits_per_year));
@@ -254,6 +359,17 @@ PetscErrorCode RiskTrafficLoad(const char path[], RiskTraffic *T)
   for (int k = 0; k < 2; k++)
     PetscCheck(T->speed_kn[k] > 0 && T->speed_kn[k] < 30, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
                "%s: calm_water_speed_kn.%s = %g kn is outside (0, 30)", path, k ? "south" : "north", (double)T->speed_kn[k]);
+  if (ver >= 2) {
+    /* the transit speeds over ground, from which overtaking comes, and the failures */
+    o = Member(root, "speed_over_ground_kn");
+    PetscCheck(cJSON_IsObject(o), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+               "%s: speed_over_ground_kn {\"north\", \"south\", \"source\"} is missing", path);
+    PetscCall(ReadDist(Member(o, "north"), path, "speed_over_ground_kn.north", 0.5, 30, &T->sog_kn[RISK_NORTH]));
+    PetscCall(ReadDist(Member(o, "south"), path, "speed_over_ground_kn.south", 0.5, 30, &T->sog_kn[RISK_SOUTH]));
+    PetscCall(Source(o, path, "speed_over_ground_kn"));
+    T->have_sog = PETSC_TRUE;
+    PetscCall(ReadFailures(Member(root, "failures"), path, &T->failures));
+  }
   o = Member(root, "ship_types");
   if (o) {
     cJSON    *e;
@@ -275,8 +391,8 @@ PetscErrorCode RiskTrafficLoad(const char path[], RiskTraffic *T)
   }
   o = Member(root, "causation");
   {
-    /* IALA IWRAP defaults (DESIGN §2.3) */
-    const PetscReal def[RISK_NCAUSE] = {4.9e-5, 1.1e-4, 1.3e-4, 1.6e-4};
+    /* IALA IWRAP defaults (DESIGN §2.3); a disabled ship in a lane is met as a crossing ship is */
+    const PetscReal def[RISK_NCAUSE] = {4.9e-5, 1.1e-4, 1.3e-4, 1.6e-4, 1.3e-4};
     for (int k = 0; k < RISK_NCAUSE; k++) {
       const char *key = RiskCauseName((RiskCause)k);
       if (o) PetscCall(Number(o, path, "causation", key, PETSC_FALSE, def[k], &T->causation[k]));
@@ -307,5 +423,9 @@ PetscErrorCode RiskTrafficDestroy(RiskTraffic *T)
   PetscCall(RiskDistDestroy(&T->entrance[1]));
   PetscCall(RiskDistDestroy(&T->epsilon));
   PetscCall(RiskDistDestroy(&T->tau));
+  for (int k = 0; k < 2; k++) PetscCall(RiskDistDestroy(&T->sog_kn[k]));
+  PetscCall(RiskDistDestroy(&T->failures.engine_stop_s));
+  PetscCall(RiskDistDestroy(&T->failures.anchor_delay_s));
+  PetscCall(RiskDistDestroy(&T->failures.tug_response_s));
   PetscFunctionReturn(0);
 }

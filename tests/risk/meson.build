@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Tests of the risk module: `meson test --suite risk`.
 risk_test_inc = include_directories('..')
-foreach t : ['test_density', 'test_traffic', 'test_study', 'test_zones', 'test_report']
+foreach t : ['test_density', 'test_traffic', 'test_study', 'test_zones', 'test_report', 'test_failure']
   exe = executable(t, t + '.c', dependencies : bogaz_risk_dep, include_directories : risk_test_inc)
   test(t, exe, suite : ['risk', 'unit'], workdir : meson.current_build_dir(), timeout : 300)
   if t == 'test_study'

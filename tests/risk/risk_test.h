@@ -9,11 +9,16 @@
 
 /* A run that crosses its nline lines (the region's checklines, then its exit station) at
    x_in + (k + 1) drift / nline, k = 0 .. nline - 1, without contact, leaving straight on the
-   direction's heading through the water at 5 + loa/200 m/s, over the ground at the same speed. */
+   direction's heading through the water at 5 + loa/200 m/s, over the ground at the same speed; the
+   lines lie RISK_TEST_LINE_SPACING apart along her way (the state's time at each). */
+#define RISK_TEST_LINE_SPACING 400.0
 static inline void RiskTestRun(PetscInt dir, PetscInt nline, PetscReal loa, PetscReal x_in, PetscReal drift, RiskRun *run)
 {
   run->nline = nline;
-  for (PetscInt k = 0; k < nline; k++) run->x[k] = x_in + (k + 1) * drift / nline;
+  for (PetscInt k = 0; k < nline; k++) {
+    run->x[k]        = x_in + (k + 1) * drift / nline;
+    run->state[k][0] = (k + 1) * RISK_TEST_LINE_SPACING / (5 + loa / 200);
+  }
   run->contact      = PETSC_FALSE;
   run->exit_heading = dir == RISK_NORTH ? 0 : PETSC_PI;
   run->exit_stw     = 5 + loa / 200;
@@ -31,6 +36,50 @@ static inline PetscErrorCode RiskTestDriftRunner(void *ctx, PetscInt dir, PetscI
   (void)sog;
   (void)region;
   RiskTestRun(dir, *(const PetscInt *)ctx, loa, x_in, s * drift, run);
+  return 0;
+}
+
+/* The synthetic strait of a failure runner (RiskTestFail): its first member is the nline of
+   RiskTestDriftRunner, so one ctx serves both. A disabled ship drifts straight across the channel
+   at `drift` m/s (a uniform cross-current, no wind, the ship dead in the water) and reaches the
+   shore `shore` m away; between `lane[0]` and `lane[1]` m of drift she is in the other lane, whose
+   width is lane[1] - lane[0]; the depth everywhere is `depth` m. A ship that fails to turn at bend
+   b holds her course at her mean speed over ground and reaches the shore bend_dist[dir][b] m
+   ahead (no advance in the turn). */
+typedef struct {
+  PetscInt         nline;
+  PetscReal        drift, shore, lane[2], depth;
+  const PetscReal *bend_dist[2];
+} RiskTestStrait;
+
+/* The failure runs of the synthetic strait, sampled every 5 s: a RiskFailFn. */
+static inline PetscErrorCode RiskTestFail(void *ctx, PetscInt dir, PetscInt region, PetscReal loa, PetscReal eps, PetscReal tau, const RiskRun *run,
+                                          const RiskFailure *f, RiskFailureTrack *tr)
+{
+  const RiskTestStrait *C = (const RiskTestStrait *)ctx;
+  PetscReal             tc, v;
+  (void)region, (void)eps, (void)tau;
+  if (f->type == RISK_FAILURE_NO_TURN) {
+    v             = run->mean_sog;
+    tc            = C->bend_dist[dir][f->bend] / v;
+    tr->t_contact = f->hold >= tc ? tc : PETSC_INFINITY;
+  } else {
+    v             = C->drift;
+    tc            = C->shore / C->drift;
+    tr->t_contact = tc <= f->horizon ? tc : PETSC_INFINITY;
+  }
+  tr->n = 0;
+  for (PetscReal t = 0; t <= f->horizon + 1e-9 && tr->n < RISK_FAILURE_SAMPLES; t += 5) {
+    PetscInt  i       = tr->n++;
+    PetscReal d       = v * t;
+    tr->t[i]          = t;
+    tr->depth[i]      = C->depth;
+    tr->sog[i]        = v;
+    tr->in_lane[i]    = f->type != RISK_FAILURE_NO_TURN && d >= C->lane[0] && d < C->lane[1] ? 1 : 0;
+    tr->width[i]      = loa;
+    tr->lane_width[i] = C->lane[1] - C->lane[0];
+    tr->v_along[i]    = 0;
+  }
   return 0;
 }
 

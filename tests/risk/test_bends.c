@@ -108,10 +108,14 @@ static PetscErrorCode FailureToTurn(BogazCurrent cur, PetscInt n, const PetscRea
   PetscCall(RiskStudyCreate(PETSC_COMM_WORLD, &S));
   PetscCall(RiskStudySetTraffic(S, &T));
   PetscCall(RiskStudySetRegions(S, NREG, reg, st));
-  PetscCall(RiskStudySetRunner(S, RiskTestDriftRunner, RiskTestHull, (void *)&nline));
-  PetscCall(RiskStudySetBends(S, nb, region, dist[0], dist[1]));
-  PetscCall(RiskStudySetBins(S, 1, 1, 1, 1));
-  PetscCall(RiskStudyRun(S));
+  {
+    RiskTestStrait C = {nline, 0.5, 1e6, {-1, -1}, 1000, {dist[0], dist[1]}}; /* disabled ships far from any shore */
+    PetscCall(RiskStudySetRunner(S, RiskTestDriftRunner, RiskTestHull, &C));
+    PetscCall(RiskStudySetFailureRunner(S, RiskTestFail));
+    PetscCall(RiskStudySetBends(S, nb, region, dist[0], dist[1]));
+    PetscCall(RiskStudySetBins(S, 1, 1, 1, 1));
+    PetscCall(RiskStudyRun(S));
+  }
   PetscCall(RiskStudyGetRegionResults(S, &nr, &res));
   for (PetscInt r = 0; r < NREG; r++) ftt[r] = res[r].accidents[RISK_ACCIDENT_FAILURE_TO_TURN];
   PetscCall(RiskStudyGetTotals(S, &tot));

@@ -26,6 +26,10 @@ static PetscErrorCode Runner(void *ctx, PetscInt dir, PetscInt region, PetscReal
 
 static RiskRegion reg[NREG];
 static RiskLine   st[NREG + 1], chk[NREG][NCHECK];
+/* failures: a disabled ship drifts 0.4 m/s onto the shore 600 m away; the bend of region 5 is 300 m
+   (north) and 450 m (south) ahead */
+static const PetscReal bend_n[1] = {300}, bend_s[1] = {450};
+static RiskTestStrait  strait = {NCHECK + 1, 0.4, 600, {-1, -1}, 1000, {bend_n, bend_s}};
 
 static PetscErrorCode Study(const RiskTraffic *T, RiskMethod m, RiskStudy *study)
 {
@@ -44,12 +48,12 @@ static PetscErrorCode Study(const RiskTraffic *T, RiskMethod m, RiskStudy *study
   PetscCall(RiskStudyCreate(PETSC_COMM_WORLD, &S));
   PetscCall(RiskStudySetTraffic(S, T));
   PetscCall(RiskStudySetRegions(S, NREG, reg, st));
-  PetscCall(RiskStudySetRunner(S, Runner, RiskTestHull, NULL));
+  PetscCall(RiskStudySetRunner(S, Runner, RiskTestHull, &strait));
+  PetscCall(RiskStudySetFailureRunner(S, RiskTestFail));
   {
     /* a bend in region 5: failure-to-turn groundings there */
-    const PetscInt  br[1] = {5};
-    const PetscReal dn[1] = {300}, ds[1] = {450};
-    PetscCall(RiskStudySetBends(S, 1, br, dn, ds));
+    const PetscInt br[1] = {5};
+    PetscCall(RiskStudySetBends(S, 1, br, bend_n, bend_s));
   }
   PetscCall(RiskStudySetMethod(S, m));
   PetscCall(RiskStudySetBins(S, 2, 3, 5, 2));

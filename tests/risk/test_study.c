@@ -188,10 +188,7 @@ static PetscErrorCode Run(void)
        discretised totals (fine[], below) */
     {
       PetscReal xi = 0, lam = 0, acc = 0, dlam = fine[0], dacc = fine[1];
-      for (int r = 0; r < NREG; r++) {
-        xi += mc[r].xi, lam += mc[r].lambda[0] + mc[r].lambda[1],
-          acc += mc[r].accidents[0] + mc[r].accidents[1] + mc[r].accidents[2] + mc[r].accidents[3];
-      }
+      for (int r = 0; r < NREG; r++) { xi += mc[r].xi, lam += mc[r].lambda[0] + mc[r].lambda[1], acc += mc[r].accidents_sum; }
       EXPECT(PetscAbsReal(last_tot.xi - xi) <= 1e-12 * xi && PetscAbsReal(last_tot.lambda_sum - lam) <= 1e-12 * lam &&
                PetscAbsReal(last_tot.accidents_sum - acc) <= 1e-12 * acc,
              "%s totals: xi %.6g (regions %.6g), Lambda %.6g (%.6g), accidents %.6g (%.6g)", RiskMethodName((RiskMethod)m), (double)last_tot.xi,
