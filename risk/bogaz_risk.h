@@ -36,7 +36,7 @@ PetscErrorCode RiskDistBins(const RiskDist *d, PetscInt n, PetscInt *nout, Petsc
 PetscErrorCode RiskDistDestroy(RiskDist *d);
 
 /* ------------------------------------------------------------------------------------- */
-/* Traffic description (JSON, format "bogaz-traffic" version 1; see README)               */
+/* Traffic description (JSON, format "bogaz-traffic" version 2; see README)               */
 /* ------------------------------------------------------------------------------------- */
 #define RISK_TRAFFIC_FORMAT_VERSION 2 /* version 1 (no speed distribution, no failures) is still read */
 enum { RISK_NORTH = 0, RISK_SOUTH = 1 };
@@ -395,14 +395,18 @@ PetscErrorCode RiskStraitDestroy(RiskStrait *strait);
    bins, samples, traffic, regions and results) and, when strait is not NULL, what the strait holds
    (scenario, entry time and delta eta, the runs' autopilot, the region polygons). Both must
    outlive the report. The writers are not collective: call them on one rank. */
+/* Version 2: six accident types (the failures' drift grounding and drift collision added),
+   accidents by direction and by LOA class, failure runs. */
+#define RISK_FILE_FORMAT_VERSION    2 /* risk.h5, "bogaz-risk" */
+#define RISK_SUMMARY_FORMAT_VERSION 2 /* the JSON summary, "bogaz-risk-summary" */
 typedef struct _p_RiskReport *RiskReport;
 PetscErrorCode                RiskReportCreate(RiskStudy study, RiskStrait strait, RiskReport *report);
 /* The study's wall-clock time (s), measured by the caller; reported as "seconds" (0 if not set). */
 PetscErrorCode RiskReportSetElapsed(RiskReport report, PetscReal seconds);
-/* The results in HDF5, format "bogaz-risk" version 1 (README), written atomically: a temporary
+/* The results in HDF5, format "bogaz-risk" (README), written atomically: a temporary
    renamed over path when complete, removed on failure. */
 PetscErrorCode RiskReportWriteHDF5(RiskReport report, const char path[]);
-/* The JSON summary ("bogaz-risk-summary" version 1; NaN and infinities as null), one CSV row per
+/* The JSON summary ("bogaz-risk-summary"; NaN and infinities as null), one CSV row per
    region, the regions' polygons in lon/lat with their figures as GeoJSON (needs a strait), and the
    table of regions by casualty type with totals, ship types and rankings; to fp. */
 PetscErrorCode RiskReportWriteJSON(RiskReport report, FILE *fp);

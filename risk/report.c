@@ -166,7 +166,7 @@ PetscErrorCode RiskReportWriteJSON(RiskReport R, FILE *fp)
 
   PetscFunctionBegin;
   cJSON_AddStringToObject(root, "format", "bogaz-risk-summary");
-  cJSON_AddNumberToObject(root, "format_version", 1);
+  cJSON_AddNumberToObject(root, "format_version", RISK_SUMMARY_FORMAT_VERSION);
   AddString(root, "scenario", R->scenario);
   AddString(root, "scenario_name", R->name);
   AddString(root, "scenario_kind", R->kind);
@@ -396,7 +396,7 @@ static const char *AccidentName(const void *ctx, PetscInt c)
   return RiskAccidentName((RiskAccident)c);
 }
 
-/* The contents of /risk (format "bogaz-risk" version 1, README). */
+/* The contents of /risk (format "bogaz-risk", README). */
 static PetscErrorCode WriteRiskGroup(RiskReport R, hid_t f)
 {
   const RiskTraffic *T = R->traffic;
@@ -407,7 +407,7 @@ static PetscErrorCode WriteRiskGroup(RiskReport R, hid_t f)
 
   PetscFunctionBegin;
   PetscCall(BogazH5WriteAttrString(f, "bogaz_format", "bogaz-risk"));
-  PetscCall(BogazH5WriteAttrInt(f, "bogaz_format_version", 1));
+  PetscCall(BogazH5WriteAttrInt(f, "bogaz_format_version", RISK_FILE_FORMAT_VERSION));
   g = H5Gcreate2(f, "risk", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   BogazH5Check(g >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot create group /risk");
   if (R->strait) {
