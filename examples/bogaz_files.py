@@ -138,18 +138,28 @@ def read_summary(tool, path):
     return s
 
 
-KINDS = ["head_on", "overtaking", "failure_to_turn", "powered_grounding"]
+def categories(r):
+    """The casualty categories of a region or of the totals of a traffic-risk summary: the keys of
+    its accidents_per_year, in the summary's order (head_on, overtaking, failure_to_turn,
+    powered_grounding today; whatever traffic-risk writes)."""
+    a = r.get("accidents_per_year")
+    return list(a.keys()) if isinstance(a, dict) else []
 
 
 def accidents(r):
     """Expected accidents per year of all types, and their 95 % interval ((nan, nan) where the
     method gives none), of a region or of the totals of a traffic-risk summary; summaries written
-    before accidents_total existed are summed over the types."""
+    before accidents_total existed are summed over their categories."""
     x = r.get("accidents_total")
     if x is None:
-        x = sum(float(r["accidents_per_year"][k] or 0) for k in KINDS)
+        x = sum(float(r["accidents_per_year"][k] or 0) for k in categories(r))
     ci = r.get("accidents_total_interval") or [None, None]
     return float(x), tuple(float("nan") if c is None else float(c) for c in ci)
+
+
+def category_label(k):
+    """A category key as words for tables and figures (failure_to_turn -> failure to turn)."""
+    return k.replace("_", " ")
 
 
 def save(fig, out):

@@ -10,7 +10,6 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import bogaz_files as bf  # noqa: E402
 
 TOOL = "plot_risk_map"
-KINDS = ["head_on", "overtaking", "failure_to_turn", "powered_grounding"]
 
 
 def main():
@@ -34,7 +33,8 @@ def main():
     for ft in feats:
         p = ft["properties"]
         if args.figure == "accidents":
-            v = sum(float(p.get(f"{k}_per_year") or 0) for k in KINDS)
+            # every category traffic-risk writes, as CATEGORY_per_year
+            v = sum(float(x or 0) for k, x in p.items() if k.endswith("_per_year"))
         else:
             v = float(p.get(args.figure) or 0)
         polys.append(np.array(ft["geometry"]["coordinates"][0]))
