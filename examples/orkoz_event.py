@@ -24,7 +24,6 @@ import plot_currents  # noqa: E402
 
 TOOL = "orkoz_event"
 YEAR_S = 365.25 * 86400
-KINDS = bf.KINDS
 
 
 def total(s):
@@ -52,6 +51,9 @@ def main():
             bf.fail(TOOL, f"{p} and {args.mean} do not have the same regions")
         if s.get("transits_per_year") != mean.get("transits_per_year"):
             bf.fail(TOOL, f"{p} and {args.mean} have different traffic (transits_per_year)")
+        if bf.categories(s["totals"]) != bf.categories(mean["totals"]):
+            bf.fail(TOOL, f"{p} and {args.mean} have different categories of accidents_per_year")
+    cats = bf.categories(mean["totals"])
     runs.sort(key=lambda s: s["entry_time_s"])
     te = np.array([s["entry_time_s"] for s in runs], dtype=float)
     if len(set(te)) != len(te):
@@ -109,7 +111,11 @@ def main():
     # --- risk of the traffic entering at each time against the mean state
     acc = [total(s) for s in runs]
     m_acc, m_ci = total(mean)
-    fig, axes = plt.subplots(1, 2, figsize=(14, 5.5))
+    # first row: the whole strait and the regions; second row: each category over the entry time
+    fig = plt.figure(figsize=(15, 12), layout="constrained")
+    top, bottom = fig.subfigures(2, 1, height_ratios=[1.4, 1])
+    axes = top.subplots(1, 2)
+    cat_axes = list(bottom.subplots(1, len(cats), squeeze=False)[0]) if cats else []
     y = np.array([x for x, _ in acc])
     have_ci = all(ci is not None for _, ci in acc)
     if have_ci:
@@ -133,7 +139,7 @@ def main():
     tw.set_ylabel("ramming/grounding Λ (ships per year)", color="C3")
     h1, l1 = axes[0].get_legend_handles_labels()
     h2, l2 = tw.get_legend_handles_labels()
-    axes[0].legend(h1 + h2, l1 + l2, fontsize=8, loc="upper left", bbox_to_anchor=(0, -0.14))
+    axes[0].legend(h1 + h2, l1 + l2, fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.12))
     axes[0].grid(alpha=0.3)
     reg_acc = np.array([[bf.accidents(r)[0] for r in s["regions"]] for s in runs])
     reg_mean = np.array([bf.accidents(r)[0] for r in mean["regions"]])
@@ -143,8 +149,23 @@ def main():
     axes[1].set_yticks(range(len(names)), names, fontsize=7)
     axes[1].set_xlabel("entry time (h)")
     axes[1].set_title("expected accidents per region, ratio to the mean state")
-    fig.colorbar(im, ax=axes[1], label="ratio (1 = as in the mean state)")
-    fig.tight_layout()
+    top.colorbar(im, ax=axes[1], label="ratio (1 = as in the mean state)")
+    for a, k in zip(cat_axes, cats):
+        v = np.array([float(s["totals"]["accidents_per_year"][k] or 0) for s in runs])
+        ivs = [(s["totals"].get("accidents_interval") or {}).get(k) or [None, None] for s in runs]
+        if all(c[0] is not None and c[1] is not None for c in ivs):
+            a.errorbar(te / 3600, v, yerr=[np.clip(v - np.array([c[0] for c in ivs]), 0, None),
+                                          np.clip(np.array([c[1] for c in ivs]) - v, 0, None)], marker="o", capsize=3, color="C0")
+        else:
+            a.plot(te / 3600, v, marker="o", color="C0")
+        a.axhline(float(mean["totals"]["accidents_per_year"][k] or 0), color="k", ls="--", lw=0.8)
+        a.set_title(bf.category_label(k), fontsize=9)
+        a.set_xlabel("entry time (h)", fontsize=8)
+        a.grid(alpha=0.3)
+        a.tick_params(labelsize=7)
+    if cat_axes:
+        cat_axes[0].set_ylabel("accidents per year (dashed: mean state)", fontsize=8)
+        bottom.suptitle("the whole strait by category, against the entry time", fontsize=10)
     bf.save(fig, args.out + "_risk.png")
 
     # --- table and the traffic entering during the event
@@ -157,7 +178,7 @@ def main():
                      "ratio_to_mean": x / m_acc if m_acc > 0 else float("nan"),
                      "collision_xi": t["collision"], "grounding_lambda": t["grounding"],
                      "grounding_lo": "" if gci[0] is None else gci[0], "grounding_hi": "" if gci[1] is None else gci[1],
-                     **{k: t["accidents_per_year"][k] for k in KINDS}})
+                     **{k: t["accidents_per_year"][k] for k in cats}})
     tmp = args.out + ".csv.tmp"
     with open(tmp, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
@@ -173,16 +194,17 @@ def main():
              + (f", wind up to {np.nanmax(ev['wind_speed_ms']):.0f} m/s. " if np.isfinite(ev["wind_speed_ms"]).any() else ". ") +
              f"Mean state: {os.path.basename(args.mean)} (Δη {mean['delta_eta_m']:+.2f} m). "
              f"Method {runs[0]['method']}, autopilot {runs[0]['autopilot']}, Q = {mean['transits_per_year']:.0f} transits/year.", "",
-             "| entry (h) | Δη at entry (m) | accidents/yr, all types | ratio to mean | failure to turn | overtaking | head-on | powered grounding | ξ (1/yr²) | Λ (1/yr) |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "| entry (h) | Δη at entry (m) | accidents/yr, all types | ratio to mean | " + " | ".join(bf.category_label(k) for k in cats)
+             + " | ξ (1/yr²) | Λ (1/yr) |",
+             "|---|---|---|---|" + "---|" * len(cats) + "---|---|"]
     for r in rows:
         ci = "" if r["accidents_lo"] == "" else f" [{r['accidents_lo']:.3g}, {r['accidents_hi']:.3g}]"
         gci = "" if r["grounding_lo"] == "" else f" [{r['grounding_lo']:.3g}, {r['grounding_hi']:.3g}]"
         lines.append(f"| {r['entry_time_s'] / 3600:.1f} | {r['delta_eta_m']:+.2f} | {r['accidents_per_year']:.3g}{ci} | {r['ratio_to_mean']:.3f} | "
-                     f"{r['failure_to_turn']:.3g} | {r['overtaking']:.3g} | {r['head_on']:.3g} | {r['powered_grounding']:.3g} | "
+                     + "".join(f"{float(r[k] or 0):.3g} | " for k in cats) +
                      f"{r['collision_xi']:.3g} | {r['grounding_lambda']:.3g}{gci} |")
     lines.append(f"| mean state | {mean['delta_eta_m']:+.2f} | {m_acc:.3g}" + ("" if m_ci is None else f" [{m_ci[0]:.3g}, {m_ci[1]:.3g}]") + " | 1 | "
-                 + " | ".join(f"{float(mean['totals']['accidents_per_year'][k] or 0):.3g}" for k in ["failure_to_turn", "overtaking", "head_on", "powered_grounding"])
+                 + " | ".join(f"{float(mean['totals']['accidents_per_year'][k] or 0):.3g}" for k in cats)
                  + f" | {mean['totals']['collision']:.3g} | {mean['totals']['grounding']:.3g} |")
     lines += ["", f"Traffic entering from {te[0] / 3600:.1f} h to {te[-1] / 3600:.1f} h ({span / 3600:.1f} h, about "
               f"{mean['transits_per_year'] * span / YEAR_S:.0f} transits): {during:.3g} expected accidents, against {same:.3g} in the same "
