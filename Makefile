@@ -37,10 +37,15 @@ $(BUILD)/build.ninja:
 build: deps $(BUILD)/build.ninja
 	ninja -C $(BUILD)
 
-# The main job on the built-in Bosphorus data: mesh -> current sweep -> risk for three delta eta
-# (mean, high, orkoz) -> a transient orkoz event and the risk during it -> figures and a report
-# in $(OUT)/.
-DEMO_DETA := 0.35 0.77 -0.20
+# The main job on the built-in Bosphorus data: mesh -> current sweep -> risk at the sweep's delta eta
+# -> the annual risk over the delta eta climatology and the model against the casualty record ->
+# a transient orkoz event and the risk during it -> figures and a report in $(OUT)/.
+# The risk runs: the mean (+0.35), the observed high (+0.77), orkoz (-0.20), and the sweep's other
+# values within the climatology's support (-0.05..+0.77 m), so that annual_risk.py interpolates
+# between computed values over the whole distribution.
+DEMO_DETA := 0.35 0.77 -0.20 -0.05 0.00 0.10 0.20 0.30 0.50 0.60
+# the single-delta-eta columns of the annual table in the report (all of them are in its CSV)
+ANNUAL_COLUMNS := -0.05,0.20,0.35,0.50,0.77
 # The orkoz event (data/bosphorus/orkoz-event.txt) on an 80 m mesh, and the traffic entering at
 # 0 h (its three calm hours: the mean state on the same mesh), 6 h (delta eta falling), 9 h (the
 # reversal) and 12 h (recovery).
@@ -60,7 +65,10 @@ demo: build
 	$(PYTHON) examples/plot_currents.py $(OUT)/bosphorus-scenarios.h5 --delta-eta 0.35 --out $(OUT)/currents_+0.35.png
 	$(PYTHON) examples/plot_currents.py $(OUT)/bosphorus-scenarios.h5 --delta-eta -0.20 --out $(OUT)/currents_-0.20.png
 	$(PYTHON) examples/plot_risk_map.py $(OUT)/risk_+0.35.geojson --out $(OUT)/risk_+0.35.png
-	$(PYTHON) examples/compare_risk.py $(OUT)/risk_*.json --out $(OUT)/risk_comparison
+	$(PYTHON) examples/compare_risk.py $(foreach d,$(DEMO_DETA),$(OUT)/risk_$(shell printf '%+.2f' $(d)).json) --out $(OUT)/risk_comparison
+	$(PYTHON) examples/annual_risk.py $(foreach d,$(DEMO_DETA),$(OUT)/risk_$(shell printf '%+.2f' $(d)).json) \
+	  --climatology data/bosphorus/delta-eta-climatology.json --columns=$(ANNUAL_COLUMNS) --figure --out $(OUT)/annual_risk
+	$(PYTHON) examples/compare_record.py $(OUT)/annual_risk.json --record data/bosphorus/casualties.json --out $(OUT)/record_comparison
 	./$(BUILD)/solver/swe-solve --resolution $(EVENT_RES) --event data/bosphorus/orkoz-event.txt --out $(OUT)/orkoz-event.h5
 	for t in $(EVENT_ENTRY); do \
 	  ./$(BUILD)/risk/traffic-risk --scenario $(OUT)/orkoz-event.h5 --scenario-name event_orkoz --time $$t $(EVENT_RISK) --out $(OUT)/orkoz_risk_$$t.h5 > $(OUT)/orkoz_risk_$$t.txt || exit 1; \

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Write the short Markdown report of `make demo`: mesh, current scenarios, risk by region and delta eta, figures."""
+"""Write the short Markdown report of `make demo`: mesh, current scenarios, risk by region and delta eta, the annual risk
+over the delta eta climatology, the model against the casualty record, the orkoz event, figures."""
 import argparse
 import os
 import sys
@@ -44,6 +45,14 @@ def main():
         with open(md) as f:
             lines += [f.read().strip(), ""]
     lines += ["![risk against Δη](risk_comparison.png)", "![risk map at +0.35 m](risk_+0.35.png)", ""]
+    for stem, title, fig in (("annual_risk", "Annual risk over the Δη climatology (annual_risk.py)", "annual_risk.png"),
+                             ("record_comparison", "The model against the record (compare_record.py)", None)):
+        md = os.path.join(d, stem + ".md")
+        if os.path.exists(md):
+            with open(md) as f:
+                lines += [f"## {title}", "", f.read().strip(), ""]
+            if fig and os.path.exists(os.path.join(d, fig)):
+                lines += [f"![risk against Δη by category over the climatology]({fig})", ""]
     ev = os.path.join(d, "orkoz_event.md")
     if os.path.exists(ev):
         with open(ev) as f:

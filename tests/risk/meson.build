@@ -51,6 +51,13 @@ if python3.found()
     suite : ['examples'], timeout : 600)
 endif
 
+# annual_risk.py and compare_record.py against exact cases, on synthetic summaries (no tool needed)
+if python3.found()
+  test('annual_record', python3,
+    args : [files('test_annual_record.py'), meson.project_source_root() / 'examples', meson.project_source_root() / 'data'],
+    suite : ['examples'], timeout : 300)
+endif
+
 if get_option('benchmarks')
   benchmark('bench_traffic_risk', find_program('bench_traffic_risk.sh'),
     args : mpiexec.found() ? [swe_solve, traffic_risk, mpiexec.full_path()] : [swe_solve, traffic_risk],

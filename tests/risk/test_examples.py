@@ -7,6 +7,7 @@ Run: test_examples.py TRAFFIC_RISK WRITE_SCENARIO EXAMPLES_DIR
 """
 import csv
 import json
+import math
 import os
 import sys
 import tempfile
@@ -48,16 +49,62 @@ with tempfile.TemporaryDirectory() as tmp:
     stem = os.path.join(tmp, "cmp")
     s35, rows = compare("compare_risk", os.path.join(tmp, "risk0.35.json"), os.path.join(tmp, "risk0.10.json"), stem)
     if s35:
-        kinds = ["head_on", "overtaking", "failure_to_turn", "powered_grounding"]
+        kinds = list(s35["totals"]["accidents_per_year"])  # the categories the summaries carry
         ok = all(abs(float(rows[i]["accidents +0.35"]) - s35["regions"][i]["accidents_total"]) <= 1e-9 * (1 + abs(float(rows[i]["accidents +0.35"]))) for i in range(10))
         bt.expect(ok, "compare_risk CSV: accidents per region equal the summary's accidents_total")
         ok = all(abs(s35["regions"][i]["accidents_total"] - sum(s35["regions"][i]["accidents_per_year"][k] or 0 for k in kinds)) <= 1e-5 * s35["regions"][i]["accidents_total"] for i in range(10))
-        bt.expect(ok, "the summary's accidents_total is the sum of its four types (to the JSON's 6 digits)")
+        bt.expect(ok, "the summary's accidents_total is the sum of its categories (to the JSON's 6 digits)")
+        ok = all(abs(float(rows[i][f"{k} +0.35"]) - (s35["regions"][i]["accidents_per_year"][k] or 0))
+                 <= 1e-9 * (1 + abs(float(rows[i][f"{k} +0.35"]))) for i in range(10) for k in kinds)
+        bt.expect(ok, "compare_risk CSV: every category per region equals the summary's")
         ok = all(abs(float(rows[i]["grounding +0.35"]) - (s35["regions"][i]["grounding"] or 0)) <= 1e-9 * (1 + abs(float(rows[i]["grounding +0.35"]))) for i in range(10))
         bt.expect(ok, "compare_risk CSV: grounding equals the summary's Lambda")
         with open(stem + ".md") as f:
             md = f.read()
         bt.expect(s35["regions"][4]["name"] in md and "Δη +0.35 m" in md, "compare_risk Markdown table names the regions and the scenarios")
+        bt.expect("Whole strait by category" in md and all(f"| {k.replace('_', ' ')} |" in md for k in kinds),
+                  "compare_risk Markdown: the whole strait by category, every category")
+    # the annual risk over the climatology from the two runs, and the model against the record
+    data = os.path.join(ex, "..", "data", "bosphorus")
+    clim = os.path.join(data, "delta-eta-climatology.json")
+    stem = os.path.join(tmp, "annual")
+    r = script("annual_risk.py", os.path.join(tmp, "risk0.35.json"), os.path.join(tmp, "risk0.10.json"), "--climatology", clim,
+               "--figure", "--out", stem)
+    if bt.expect(r.returncode == 0 and os.path.getsize(stem + ".png") > 10000, f"annual_risk on the two runs: {bt.status(r)}"):
+        with open(stem + ".json") as f:
+            ann = json.load(f)
+        with open(clim) as f:
+            cd = json.load(f)["distribution"]
+        sums = {}
+        for d in ("0.10", "0.35"):
+            with open(os.path.join(tmp, f"risk{d}.json")) as f:
+                sums[d] = json.load(f)
+        cdf = lambda x: 0.5 * math.erfc(-(x - cd["mean"]) / (cd["sd"] * math.sqrt(2)))  # noqa: E731
+        z = cdf(cd["max"]) - cdf(cd["min"])
+        below, above = (cdf(0.10) - cdf(cd["min"])) / z, (cdf(cd["max"]) - cdf(0.35)) / z
+        mo = ann["mass_outside_computed_range"]
+        bt.expect(abs(mo["below"] - below) <= 1e-9 and abs(mo["above"] - above) <= 1e-9,
+                  f"annual_risk: the mass below 0.10 m ({mo['below']:.4f}) and above 0.35 m ({mo['above']:.4f}) of the truncated normal")
+        bt.expect("warning" in r.stderr and f"{100 * (below + above):.2f} %" in r.stderr, f"annual_risk warns of the mass outside: {r.stderr.strip()[:160]}")
+        w = {f"{x['delta_eta_m']:.2f}": x["weight"] for x in ann["inputs"]}
+        ok = abs(w["0.10"] + w["0.35"] - 1) <= 1e-12 and all(
+            abs(ann["regions"][i]["accidents_per_year"][k] - sum(w[d] * sums[d]["regions"][i]["accidents_per_year"][k] for d in w))
+            <= 1e-12 * (1 + abs(ann["regions"][i]["accidents_per_year"][k])) for i in range(10) for k in kinds)
+        bt.expect(ok, "annual_risk: every region and category is the weighted sum of the two summaries'")
+        t = ann["totals"]["accidents_total"]
+        bt.expect(min(sums[d]["totals"]["accidents_total"] for d in w) <= t <= max(sums[d]["totals"]["accidents_total"] for d in w),
+                  f"annual_risk: the annual total {t:.4g} lies between the single-Δη totals")
+        rs = os.path.join(tmp, "record")
+        r = script("compare_record.py", stem + ".json", "--record", os.path.join(data, "casualties.json"), "--geometry", data, "--out", rs)
+        if bt.expect(r.returncode == 0, f"compare_record on the annual risk: {bt.status(r)}"):
+            with open(rs + ".json") as f:
+                cr = json.load(f)
+            bt.expect(abs(cr["calibration"]["k"] * t - cr["calibration"]["record_per_year"]) <= 1e-9 * t,
+                      f"compare_record: k x the annual total = the record's {cr['calibration']['record_per_year']} a year")
+            bt.expect(not cr["unmapped_places"] and all(x["model_region"] for x in cr["rankings"]["locations"]),
+                      "compare_record: every place of the record mapped onto a region of the run")
+            with open(rs + ".md") as f:
+                bt.expect("What agrees" in f.read(), "compare_record: the Markdown table")
     # the sampled method's intervals reach compare_risk's table
     for d in ("0.35", "0.10"):
         r = bt.run([tool, "--scenario", scen, "--delta-eta", d, "--method", "lhs", "--samples", "40", "--out", os.path.join(tmp, f"lhs{d}.h5")], timeout=600)
