@@ -44,8 +44,9 @@ build: deps $(BUILD)/build.ninja
 # values within the climatology's support (-0.05..+0.77 m), so that annual_risk.py interpolates
 # between computed values over the whole distribution.
 DEMO_DETA := 0.35 0.77 -0.20 -0.05 0.00 0.10 0.20 0.30 0.50 0.60
-# the single-delta-eta columns of the annual table in the report (all of them are in its CSV)
-ANNUAL_COLUMNS := -0.05,0.20,0.35,0.50,0.77
+# the single-delta-eta columns of the annual table in the report: those within the climatology's
+# support (-0.20 m carries no weight once -0.05 m is computed; every column is in the CSV)
+ANNUAL_COLUMNS := -0.05,0.00,0.10,0.20,0.30,0.35,0.50,0.60,0.77
 # The orkoz event (data/bosphorus/orkoz-event.txt) on an 80 m mesh, and the traffic entering at
 # 0 h (its three calm hours: the mean state on the same mesh), 6 h (delta eta falling), 9 h (the
 # reversal) and 12 h (recovery).
