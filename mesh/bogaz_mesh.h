@@ -391,6 +391,12 @@ PetscErrorCode BogazScenarioReaderReadMesh(BogazScenarioReader r, BogazMesh *mes
 PetscErrorCode BogazScenarioReaderGetLevels(BogazScenarioReader r, BogazScenarioKind *kind, PetscInt *nlevel, const PetscReal **time);
 /* Delta eta (m) of level k; for a transient level also checks its group and its time. */
 PetscErrorCode BogazScenarioReaderGetDeltaEta(BogazScenarioReader r, PetscInt k, PetscReal *delta_eta);
+/* Wind of level k (the forcing the solver ran with): speed at 10 m (m/s) and the direction it blows
+   from (deg clockwise from grid north), from a steady scenario's group attributes wind_speed_ms /
+   wind_from_deg or a transient level's own; NaN, NaN when not written (a scenario without the run's
+   attributes, a level without wind). A speed that is negative or not finite, or a direction that is
+   not finite, is an error naming the attribute. */
+PetscErrorCode BogazScenarioReaderGetWind(BogazScenarioReader r, PetscInt k, PetscReal *speed, PetscReal *from_deg);
 /* A field of level k on the mesh read from the file (values: nv or ne), checked for its location,
    length and finite values. A table of level k: *n in, the room in values; out, its length. */
 PetscErrorCode BogazScenarioReaderReadField(BogazScenarioReader r, BogazMesh mesh, PetscInt k, BogazScenarioField f, PetscReal values[]);

@@ -5,6 +5,7 @@
 #include "bogaz_support.h"
 
 #include <errno.h>
+#include <math.h>
 
 #include <stdio.h>
 #include <string.h>
@@ -647,6 +648,36 @@ PetscErrorCode BogazScenarioReaderGetDeltaEta(BogazScenarioReader r, PetscInt k,
   }
   PetscCall(BogazH5ReadAttrReal(g, where, "delta_eta_m", delta_eta));
   CloseLevel(r, g);
+  PetscFunctionReturn(0);
+}
+
+/* A real attribute of g that may be missing (NaN then). */
+static PetscErrorCode ReadOptionalReal(hid_t g, const char where[], const char name[], PetscReal *v)
+{
+  PetscFunctionBegin;
+  *v = NAN;
+  if (H5Aexists(g, name) > 0) PetscCall(BogazH5ReadAttrReal(g, where, name, v));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazScenarioReaderGetWind(BogazScenarioReader r, PetscInt k, PetscReal *speed, PetscReal *from_deg)
+{
+  char      where[PETSC_MAX_PATH_LEN + 200];
+  hid_t     g;
+  PetscReal w, f;
+
+  PetscFunctionBegin;
+  PetscCall(OpenLevel(r, k, &g, where, sizeof(where)));
+  PetscCall(ReadOptionalReal(g, where, "wind_speed_ms", &w));
+  PetscCall(ReadOptionalReal(g, where, "wind_from_deg", &f));
+  CloseLevel(r, g);
+  PetscCheck(w != w || (!PetscIsInfOrNanReal(w) && w >= 0), r->comm, PETSC_ERR_FILE_UNEXPECTED, "%s: wind_speed_ms %g is not a finite speed >= 0",
+             where, (double)w);
+  PetscCheck(!PetscIsInfReal(f), r->comm, PETSC_ERR_FILE_UNEXPECTED, "%s: wind_from_deg %g is not a finite direction", where, (double)f);
+  PetscCheck((w == w) == (f == f), r->comm, PETSC_ERR_FILE_UNEXPECTED, "%s has %s but not %s", where, w == w ? "wind_speed_ms" : "wind_from_deg",
+             w == w ? "wind_from_deg" : "wind_speed_ms");
+  if (speed) *speed = w;
+  if (from_deg) *from_deg = f;
   PetscFunctionReturn(0);
 }
 

@@ -521,6 +521,13 @@ static inline PetscReal PerceivedSpeedThroughWater(const ShipState *st, const Pe
    calm water, test_perception), and the perfect pilot perceives the current exactly; without
    it the perfect pilot's lane margins in test_transit grew (200 m southbound, analytic field
    2 -> 26 m, swe-solve field 18 -> 36 m), the integral having wound up in the bends. */
+/* The heading the LOS guidance orders, for the route direction chi_p a lead ahead, the perceived
+   current cp, the speed through the water Uw and the cross-track error e. */
+static inline PetscReal LOSHeading(const LOSData *d, PetscReal chi_p, const PetscReal cp[2], PetscReal Uw, PetscReal e)
+{
+  return CrabbedHeading(chi_p, cp, Uw) - PetscAtanReal(e / d->delta_los + d->integral);
+}
+
 static PetscErrorCode LOSRudder(ShipAutopilot ap, LOSData *d, const ShipState *st, const PetscReal cp[2], PetscReal *cmd)
 {
   Ship      ship = ap->ship;
@@ -538,7 +545,7 @@ static PetscErrorCode LOSRudder(ShipAutopilot ap, LOSData *d, const ShipState *s
   if (d->ti > 0) d->integral = PetscMax(-0.3, PetscMin(0.3, d->integral + dt * e / (d->delta_los * d->ti)));
   U     = PetscMax(PetscSqrtReal(st->u * st->u + st->v * st->v), 0.5);
   Uw    = PerceivedSpeedThroughWater(st, cp);
-  psi_d = CrabbedHeading(chi_p, cp, Uw) - PetscAtanReal(e / d->delta_los + d->integral);
+  psi_d = LOSHeading(d, chi_p, cp, Uw, e);
   r_d   = ShipWrapAngle(chi_b - chi_a) / (2 * ds) * U; /* route curvature times the speed over ground */
   err   = ShipWrapAngle(psi_d - st->psi);
   *cmd  = ap->epsilon * d->kp * (err - d->td * L / U * (st->r - r_d));
@@ -865,5 +872,45 @@ PetscErrorCode ShipAutopilotCreate_Study(ShipAutopilot ap)
   ap->data        = D;
   ap->ops.command = StudyCommand;
   ap->ops.destroy = StudyDestroy;
+  PetscFunctionReturn(0);
+}
+
+/* ------------------------------------------------------------------ for failure runs */
+/* The LOS data of an autopilot of either built-in type (the study's decider keeps one for its
+   fallback and heading hold). */
+static PetscErrorCode GetLOSData(ShipAutopilot ap, LOSData **d)
+{
+  PetscFunctionBegin;
+  PetscCheck(ap->ops.command, PETSC_COMM_SELF, PETSC_ERR_ORDER, "call ShipAutopilotSetUp() first");
+  if (ap->ops.command == LOSCommand) *d = (LOSData *)ap->data;
+  else if (ap->ops.command == StudyCommand) *d = &((StudyData *)ap->data)->los;
+  else SETERRQ(PETSC_COMM_SELF, PETSC_ERR_SUP, "autopilot '%s' has no line-of-sight heading loop (los-pid and study have)", ap->type);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ShipAutopilotDesiredHeading_Private(ShipAutopilot ap, BogazCurrent cur, const ShipState *st, PetscReal *psi_d)
+{
+  LOSData  *d;
+  PetscReal cp[2], s, e, chi_p;
+
+  PetscFunctionBegin;
+  PetscCall(GetLOSData(ap, &d));
+  PetscCall(ShipAutopilotPerceivedCurrent_Private(ap, cur, st, cp));
+  ShipRouteProject(ap->route, st->x, st->y, &ap->seg, &s, &e);
+  ShipRoutePoint(ap->route, s + d->lead, NULL, &chi_p);
+  *psi_d = LOSHeading(d, chi_p, cp, PerceivedSpeedThroughWater(st, cp), e);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ShipAutopilotHoldHeading_Private(ShipAutopilot ap, const ShipState *st, PetscReal psi_hold, PetscReal *cmd)
+{
+  LOSData        *d;
+  const PetscReal L = ap->ship->model.p.L, dmax = ap->ship->model.p.rudder_max, U = PetscMax(PetscSqrtReal(st->u * st->u + st->v * st->v), 0.5);
+
+  PetscFunctionBegin;
+  PetscCall(GetLOSData(ap, &d));
+  /* the heading loop of LOS-PID, and of the decider between manoeuvres, on a fixed heading */
+  *cmd = ap->epsilon * d->kp * (ShipWrapAngle(psi_hold - st->psi) - d->td * L / U * st->r);
+  *cmd = PetscMax(-dmax, PetscMin(dmax, *cmd));
   PetscFunctionReturn(0);
 }

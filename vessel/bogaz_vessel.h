@@ -47,6 +47,17 @@ PetscErrorCode BogazCurrentGetInfo(BogazCurrent cur, const char **name, const ch
    between levels (clamped to the span) for a transient one. */
 PetscErrorCode BogazCurrentGetDeltaEta(BogazCurrent cur, PetscReal t, PetscReal *deta);
 
+/* Wind of the scenario at time t (s, the scenario's clock: the time shift is not applied, as for
+   BogazCurrentGetDeltaEta): *speed at 10 m (m/s) and *from, the direction it blows from (rad,
+   clockwise from grid north, in [0, 2 pi)). A steady scenario's group attributes wind_speed_ms /
+   wind_from_deg, a transient scenario's per-level ones (speed linear in time between levels and
+   the direction interpolated as a unit vector, clamped to the span); 0 and 0 when the scenario
+   records none. A uniform current: the wind set by BogazCurrentSetUniformWind (default none). */
+PetscErrorCode BogazCurrentGetWind(BogazCurrent cur, PetscReal t, PetscReal *speed, PetscReal *from);
+/* Set the wind of a uniform current (m/s at 10 m, direction it blows from in rad clockwise from
+   grid north); error for a scenario current. */
+PetscErrorCode BogazCurrentSetUniformWind(BogazCurrent cur, PetscReal speed, PetscReal from);
+
 /* Sample the current at (x, y) and time t (s; clamped to the span of a transient scenario):
    velocity uv (east, north, m/s) by P2 interpolation from the nodal and edge-midpoint values
    as the solver discretises it, linear in time; optional duv = (du/dt, dv/dt, du/dx, du/dy,
@@ -304,6 +315,9 @@ typedef struct {
   PetscReal t, x, y; /* crossing time and point */
   PetscReal along;   /* position along the line from its first vertex, m */
   PetscReal offset;  /* cross-track offset from the route there, m */
+  ShipState state;   /* the ship's full state at the end of the control step in which the line was
+                        crossed (a few seconds past the line; zero where not crossed): a failure run
+                        (ShipFailureRun) can branch off the transit there */
 } ShipCrossing;
 
 typedef struct {
@@ -347,6 +361,88 @@ PetscErrorCode ShipTransitLaneHalfWidth(BogazGeometry geom, PetscReal x, PetscRe
 PetscErrorCode ShipTransitRun(Ship ship, ShipAutopilot ap, BogazCurrent cur, ShipRoute route, BogazGeometry geom, const ShipTransitSpec *spec,
                               ShipTransitResult *res);
 PetscErrorCode ShipTransitResultReset(ShipTransitResult *res);
+
+/* ------------------------------------------------------------------------------------- */
+/* Failure runs: a ship that loses propulsion or steering, or fails to turn               */
+/* ------------------------------------------------------------------------------------- */
+typedef enum {
+  SHIP_FAILURE_BLACKOUT         = 0,
+  SHIP_FAILURE_RUDDER_STUCK     = 1,
+  SHIP_FAILURE_RUDDER_HARD_OVER = 2,
+  SHIP_FAILURE_NO_TURN          = 3
+} ShipFailureType;
+PETSC_EXTERN const char *const ShipFailureTypes[]; /* "blackout", "rudder_stuck", "rudder_hard_over", "no_turn" */
+typedef struct {
+  ShipFailureType type;
+  PetscReal       n;           /* propeller revolutions before the failure, rps (the run's; default NAN: required but for a blackout) */
+  PetscReal       side;        /* hard over: +1 starboard, -1 port; no turn: the side the route turns to (+1 starboard, -1 port) */
+  PetscReal       engine_stop; /* rudder failures: s after the failure when the engine is stopped (propeller 0 from then
+                                  on; default 75, the middle of failures.json's engine_stop_reaction_s; +inf: never) */
+  PetscReal hold_from_s;       /* no turn: route arc length (m) at which the failure begins (the pilot should begin the turn there) */
+  PetscReal hold;              /* no turn: s for which the heading the ship had when she reached hold_from_s is held; then the pilot
+                                  orders hard over to `side` until her heading is within 5 deg of the autopilot's desired heading,
+                                  and then the autopilot steers again (default 0) */
+  PetscReal horizon;           /* s after the failure begins at which the run ends (default 900) */
+  PetscReal s_end;             /* the run also ends when the ship passes this route arc length (m; < 0: not used, the default) */
+  PetscReal dt_out;            /* track sampling interval, s (default 5) */
+  PetscBool windage;           /* from the failure on, the ship feels the scenario's wind (default true) */
+} ShipFailureSpec;
+typedef struct {
+  ShipEvent  event;  /* first contact, SHIP_EVENT_NONE if none before the end */
+  PetscReal  t_fail; /* time (the state's clock) at which the failure began; NAN for a no-turn run that never reached hold_from_s */
+  PetscInt   ntrack;
+  PetscReal *track; /* SHIP_FAILURE_TRACK_COLS per sample: t - t_fail, x, y, psi, stw, sog, depth under midship (m, +inf without
+                       depth), cross-track offset from the route (m) */
+} ShipFailureResult;
+#define SHIP_FAILURE_TRACK_COLS 8
+/* Defaults of every member (type blackout). */
+PetscErrorCode ShipFailureSpecDefault(ShipFailureSpec *spec);
+/* Sail a failure from st0 through cur, in control steps of 2 s (shortened to land on the sample
+   times, the engine stop and the end of the hold) as ShipTransitRun does.
+   ap is a set-up autopilot on route with the run's pilot errors (a fresh one per run: the run
+   changes its state); it may be NULL only for the rudder failures. st0 is the state at which the
+   failure begins; for no_turn, the state from which the ship sails on normally with ap (propeller
+   n) until her route arc length reaches hold_from_s, where the failure begins and the sample clock
+   starts. Failures:
+   - blackout: propeller 0 from st0 on; the pilot keeps steering with the rudder through ap (the
+     rudder's force with the propeller stopped comes from the hull's own speed through the water,
+     so steerage fades as she slows);
+   - rudder_stuck: the rudder order stays at st0's actual rudder angle; propeller n until
+     engine_stop, then 0;
+   - rudder_hard_over: rudder order side x rudder_max; propeller n until engine_stop, then 0;
+   - no_turn: as spec->hold says; propeller n throughout.
+   The run ends at the first contact (ShipCheckContactBounded at every step; midship leaving the
+   water is a ramming), at horizon, once the ship passes s_end, or when a hull point leaves the
+   field through an open boundary (outside the water and more than SHIP_FAILURE_OPEN_EXIT from
+   every wall: event SHIP_EVENT_NONE, she has left the modelled water). A no-turn run that meets
+   the shore, the end of the route, s_end or 3 h of sailing before hold_from_s ends there with
+   t_fail NAN and no samples (a contact then is in event). Samples every dt_out s from the failure
+   and at the end.
+   Windage (spec->windage, from the failure on, when the scenario has wind): the dead-ship drift of
+   Sorgard & Vada (1998) as in OpenDrift's ShipDrift, ShipWindageLeeway, added as a drift velocity
+   downwind to the water velocity the hull sees, with the wind of the scenario at the start of each
+   control step. A dead ship then settles to current + leeway: this reproduces the force balance's
+   steady drift, not its transient (the hull's own inertia and damping set how fast she settles),
+   nor the turning of a drifting hull by the wind. The pilot does not perceive the leeway.
+   Deterministic, bit-identical on rerun; not collective. Bad spec members are refused, naming
+   the member. */
+PetscErrorCode ShipFailureRun(Ship ship, ShipAutopilot ap, BogazCurrent cur, ShipRoute route, const ShipState *st0, const ShipFailureSpec *spec,
+                              ShipFailureResult *res);
+PetscErrorCode ShipFailureResultReset(ShipFailureResult *res);
+/* A hull point outside the water at least this far from every wall (m) has left through an open boundary. */
+#define SHIP_FAILURE_OPEN_EXIT 100.0
+
+/* Leeway of a dead ship relative to the water over the wind speed at 10 m (Sorgard & Vada 1998, as
+   in OpenDrift's ShipDrift; data/bosphorus/failures.json, member "windage"): from the balance
+   1/2 rho_air C_f L (H - T) U10^2 = 1/2 rho_w C_d L T u^2, u / U10 = sqrt(rho_air C_f (H - T) /
+   (rho_w C_d T)), C_f piecewise linear in the exposed height H - T (m), C_d in 2 T / L. L and T in
+   m, exposed = H - T in m (>= 0). Pure. */
+PetscErrorCode ShipWindageLeeway(PetscReal L, PetscReal T, PetscReal exposed, PetscReal *ratio);
+/* Exposed height H - T (m) the failure runs assume for a ship: SHIP_WINDAGE_EXPOSED x L (her
+   particulars hold no depth or superstructure; vessel/README.md, "Failure runs"), and her leeway
+   ratio from ShipWindageLeeway; either may be NULL. */
+#define SHIP_WINDAGE_EXPOSED 0.08
+PetscErrorCode ShipGetWindage(Ship ship, PetscReal *exposed, PetscReal *ratio);
 
 #if defined(__cplusplus)
 }

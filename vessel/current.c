@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Current fields for ships: uniform currents and scenario files of the solver (P2 in space, linear in time). */
 #include "vessel_impl.h"
+#include "bogaz_support.h"
 
 #include <math.h>
 #include <string.h>
@@ -50,6 +51,7 @@ PetscErrorCode BogazCurrentDestroy(BogazCurrent *cur)
   }
   PetscCall(PetscFree4(c->u, c->v, c->ue, c->ve));
   PetscCall(PetscFree2(c->time, c->deta));
+  PetscCall(PetscFree2(c->wind, c->wind_from));
   PetscCall(BogazLocatorDestroy(&c->loc));
   PetscCall(BogazMeshDestroy(&c->mesh));
   PetscCall(PetscFree(c));
@@ -110,8 +112,14 @@ static PetscErrorCode CreateFromScenario(MPI_Comm comm, const char path[], const
   PetscCall(PetscMalloc2(c->nlev, &c->time, c->nlev, &c->deta));
   PetscCall(PetscArraycpy(c->time, time, c->nlev));
   PetscCall(PetscCalloc4(c->nlev, &c->u, c->nlev, &c->v, c->nlev, &c->ue, c->nlev, &c->ve));
+  PetscCall(PetscMalloc2(c->nlev, &c->wind, c->nlev, &c->wind_from));
   for (PetscInt k = 0; k < c->nlev; k++) {
+    PetscReal w, f;
     PetscCall(BogazScenarioReaderGetDeltaEta(r, k, &c->deta[k]));
+    /* a scenario or level that records no wind had none */
+    PetscCall(BogazScenarioReaderGetWind(r, k, &w, &f));
+    c->wind[k]      = w == w ? w : 0;
+    c->wind_from[k] = w == w ? f * BOGAZ_DEG : 0;
     PetscCall(PetscMalloc1(c->nv, &c->u[k]));
     PetscCall(BogazScenarioReaderReadField(r, c->mesh, k, BOGAZ_SCENARIO_U, c->u[k]));
     PetscCall(PetscMalloc1(c->nv, &c->v[k]));
@@ -139,6 +147,50 @@ PetscErrorCode BogazCurrentCreateFromScenarioName(MPI_Comm comm, const char path
   PetscFunctionBegin;
   PetscCheck(name && name[0], comm, PETSC_ERR_ARG_NULL, "empty scenario name");
   PetscCall(CreateFromScenario(comm, path, name, NAN, cur));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazCurrentSetUniformWind(BogazCurrent c, PetscReal speed, PetscReal from)
+{
+  PetscFunctionBegin;
+  PetscCheck(c->kind == 0, c->comm, PETSC_ERR_ARG_WRONGSTATE, "BogazCurrentSetUniformWind() on a scenario current (its wind is the scenario's)");
+  PetscCheck(!PetscIsInfOrNanReal(speed) && speed >= 0, c->comm, PETSC_ERR_ARG_OUTOFRANGE, "wind speed %g m/s must be a finite number >= 0",
+             (double)speed);
+  PetscCheck(!PetscIsInfOrNanReal(from), c->comm, PETSC_ERR_ARG_OUTOFRANGE, "wind direction %g rad is not a finite angle", (double)from);
+  c->uniform_wind[0] = speed;
+  c->uniform_wind[1] = from;
+  PetscFunctionReturn(0);
+}
+
+/* Wind from a direction, as the angle [0, 2 pi) clockwise from grid north. */
+static PetscReal WrapFrom(PetscReal a)
+{
+  a = PetscFmodReal(a, 2 * PETSC_PI);
+  return a < 0 ? a + 2 * PETSC_PI : a;
+}
+
+PetscErrorCode BogazCurrentGetWind(BogazCurrent c, PetscReal t, PetscReal *speed, PetscReal *from)
+{
+  PetscInt k = 0;
+
+  PetscFunctionBegin;
+  PetscCheck(!PetscIsInfOrNanReal(t), c->comm, PETSC_ERR_ARG_OUTOFRANGE, "time %g s is not a finite number", (double)t);
+  if (c->kind == 0) {
+    *speed = c->uniform_wind[0];
+    *from  = WrapFrom(c->uniform_wind[1]);
+    PetscFunctionReturn(0);
+  }
+  while (k + 1 < c->nlev && c->time[k + 1] <= t) k++;
+  if (k + 1 < c->nlev && t > c->time[k]) {
+    /* speed linear in time; the direction through its unit vector (the short way round) */
+    PetscReal w = (t - c->time[k]) / (c->time[k + 1] - c->time[k]), f0 = c->wind_from[k], f1 = c->wind_from[k + 1];
+    PetscReal ex = (1 - w) * PetscSinReal(f0) + w * PetscSinReal(f1), ny = (1 - w) * PetscCosReal(f0) + w * PetscCosReal(f1);
+    *speed = (1 - w) * c->wind[k] + w * c->wind[k + 1];
+    *from  = WrapFrom(ex == 0 && ny == 0 ? f0 : PetscAtan2Real(ex, ny));
+  } else {
+    *speed = c->wind[k];
+    *from  = WrapFrom(c->wind_from[k]);
+  }
   PetscFunctionReturn(0);
 }
 

@@ -3,7 +3,7 @@
 vessel_inc = include_directories('.')
 
 bogaz_vessel_lib = static_library('bogaz_vessel',
-  'ship.c', 'mmg.c', 'current.c', 'manoeuvre.c', 'route.c', 'autopilot.c', 'transit.c',
+  'ship.c', 'mmg.c', 'current.c', 'manoeuvre.c', 'route.c', 'autopilot.c', 'transit.c', 'failure.c',
   dependencies : bogaz_mesh_dep,
 )
 bogaz_vessel_dep = declare_dependency(link_with : bogaz_vessel_lib, include_directories : vessel_inc,

@@ -49,15 +49,24 @@ static inline void Forces(const ShipModel *M, PetscReal ur, PetscReal vr, PetscR
 {
   const ShipCoefficients *c = &M->c;
   const PetscReal         L = M->p.L, DP = M->p.DP;
-  PetscReal               U2 = ur * ur + vr * vr, U = PetscSqrtReal(U2), Un, vp, rp, q, XH, YH, NH;
+  PetscReal               U2 = ur * ur + vr * vr, U = PetscSqrtReal(U2), Un, vp, rp, q, XH, YH, NH, R0 = c->R0;
   PetscReal               beta, betaP, wf, uP, JP, KT, XP, betaR, gR, vR, s, uR, VR, ca, sa, FN, XR, YR, NR;
 
-  /* non-dimensionalisation speed, floored at 0.1 m/s so that a ship at rest stays regular */
-  Un   = PetscMax(U, 0.1);
-  vp   = vr / Un;
-  rp   = rr * L / Un;
-  q    = M->kH * Un * Un;
-  XH   = q * (-c->R0 + c->Xvv * vp * vp + c->Xvr * vp * rp + c->Xrr * rp * rp + c->Xvvvv * vp * vp * vp * vp);
+  /* non-dimensionalisation speed, floored so that a ship at rest stays regular */
+  Un = PetscMax(U, SHIP_UN_FLOOR);
+  vp = vr / Un;
+  rp = rr * L / Un;
+  q  = M->kH * Un * Un;
+  /* the resistance R'_0 of the standard method acts astern, for headway. Without headway through
+     the water (a dead ship drifting, surge below the speed floor) it falls linearly to zero and
+     turns to oppose sternway: as R'_0 q alone it pushed a ship drifting beam-on astern through
+     the water, and then ever faster astern. Ships under way (surge above the floor) are as before */
+  if (ur < SHIP_UN_FLOOR) R0 *= PetscMax(-1.0, ur / SHIP_UN_FLOOR);
+  XH = q * (-R0 + c->Xvv * vp * vp + c->Xvr * vp * rp + c->Xrr * rp * rp + c->Xvvvv * vp * vp * vp * vp);
+  /* nor does the hull's surge force drive her along her surge through the water: the polynomial,
+     fitted at small drift angles, turns to thrust beyond them (KVLCC2's X'_vvvv gives +0.71 with
+     the flow abeam), which gave a dead ship drifting beam-on headway through the water */
+  if (ur >= 0 ? XH > 0 : XH < 0) XH = 0;
   YH   = q * (c->Yv * vp + c->Yr * rp + c->Yvvv * vp * vp * vp + c->Yvvr * vp * vp * rp + c->Yvrr * vp * rp * rp + c->Yrrr * rp * rp * rp);
   NH   = q * L * (c->Nv * vp + c->Nr * rp + c->Nvvv * vp * vp * vp + c->Nvvr * vp * vp * rp + c->Nvrr * vp * rp * rp + c->Nrrr * rp * rp * rp);
   beta = PetscAtan2Real(-vr, PetscMax(ur, 1e-3)); /* drift angle at midship */
@@ -164,13 +173,15 @@ void ShipSampleCurrent_Private(const ShipModel *M, BogazCurrent cur, PetscReal t
   cs->sp = sp;
   cs->cp = cp;
   if (cur->kind == 0) {
-    ToBody(sp, cp, cur->uniform[0], cur->uniform[1], &cs->uc, &cs->vc);
+    if (M->windage) ToBody(sp, cp, cur->uniform[0] + M->drift[0], cur->uniform[1] + M->drift[1], &cs->uc, &cs->vc);
+    else ToBody(sp, cp, cur->uniform[0], cur->uniform[1], &cs->uc, &cs->vc);
     cs->ucd     = y[5] * cs->vc;
     cs->vcd     = -y[5] * cs->uc;
     cs->outside = 0;
     return;
   }
   cs->outside = BogazCurrentSample(cur, t, y[0], y[1], &hint[1], uv, duv) ? 1 : 0;
+  if (M->windage) uv[0] += M->drift[0], uv[1] += M->drift[1];
   ToBody(sp, cp, uv[0], uv[1], &cs->uc, &cs->vc);
   /* rate of the current along the path, then its body-frame rate */
   xd = y[3] * sp + y[4] * cp;
@@ -185,7 +196,9 @@ void ShipSampleCurrent_Private(const ShipModel *M, BogazCurrent cur, PetscReal t
        rate r_c = d v_c / d x_body of a sheared current */
     PetscReal h = 0.5 * M->p.L, ub[2], us[2], bx, by, sx, sy;
     if (BogazCurrentSample(cur, t, y[0] + h * sp, y[1] + h * cp, &hint[0], ub, NULL)) ub[0] = uv[0], ub[1] = uv[1];
+    else if (M->windage) ub[0] += M->drift[0], ub[1] += M->drift[1];
     if (BogazCurrentSample(cur, t, y[0] - h * sp, y[1] - h * cp, &hint[2], us, NULL)) us[0] = uv[0], us[1] = uv[1];
+    else if (M->windage) us[0] += M->drift[0], us[1] += M->drift[1];
     ToBody(sp, cp, ub[0], ub[1], &bx, &by);
     ToBody(sp, cp, us[0], us[1], &sx, &sy);
     cs->uc = (bx + 4 * cs->uc + sx) / 6;

@@ -269,6 +269,7 @@ PetscErrorCode ShipTransitRun(Ship ship, ShipAutopilot ap, BogazCurrent cur, Shi
           c->y       = a[1] + w * (b[1] - a[1]);
           c->along   = along;
           c->offset  = prev_off + w * (e - prev_off);
+          c->state   = st;
         }
       }
     }

@@ -28,7 +28,14 @@ typedef struct {
   PetscReal kN;        /* (x'_R + a_H x'_H) L */
   PetscReal sin_stall; /* sin of the stall angle */
   PetscReal cos_stall; /* and its cosine */
+  /* windage of a failure run (failure.c): the leeway drift (east, north, m/s) added to the water
+     velocity the hull sees while windage is set; off (and never read) otherwise */
+  PetscBool windage;
+  PetscReal drift[2];
 } ShipModel;
+
+/* Non-dimensionalisation speed floor of the hull forces, m/s: a ship at rest stays regular. */
+#define SHIP_UN_FLOOR 0.1
 
 /* Fill the constant factors of the force kernel from p, c and rho. */
 void ShipModelSetUpConstants_Private(ShipModel *M);
@@ -103,6 +110,8 @@ struct _p_BogazCurrent {
   PetscReal       *deta;               /* nlev: delta eta of each level, m */
   PetscReal        tshift;             /* added to every sampling time (BogazCurrentSetTimeShift) */
   PetscReal      **u, **v, **ue, **ve; /* per level: node (nv) and edge (ne) values */
+  PetscReal       *wind, *wind_from;   /* nlev: wind at 10 m (m/s) and the direction it blows from (rad); uniform: [0] */
+  PetscReal        uniform_wind[2];    /* the wind of a uniform current (m/s, rad from) */
   const PetscReal *depth;
   const PetscReal *xy;
   const PetscInt  *tri, *tedge;
@@ -151,6 +160,12 @@ struct _p_ShipAutopilot {
    history). */
 PetscErrorCode ShipAutopilotPerceivedCurrent_Private(ShipAutopilot ap, BogazCurrent cur, const ShipState *st, PetscReal uv[2]);
 PetscErrorCode ShipAutopilotCreate_Study(ShipAutopilot ap);
+/* For the failure runs (either built-in type): the heading (rad) the autopilot's line-of-sight
+   guidance wants at st (route direction a lead ahead, crab angle in the perceived current,
+   cross-track correction), without advancing its state; and the rudder order (rad) of its heading
+   loop holding psi_hold (gain and derivative time of that loop, the helmsman's epsilon). */
+PetscErrorCode ShipAutopilotDesiredHeading_Private(ShipAutopilot ap, BogazCurrent cur, const ShipState *st, PetscReal *psi_d);
+PetscErrorCode ShipAutopilotHoldHeading_Private(ShipAutopilot ap, const ShipState *st, PetscReal psi_hold, PetscReal *cmd);
 PetscErrorCode ShipAutopilotCreate_LOSPID(ShipAutopilot ap);
 
 /* Wrap an angle to [-pi, pi]. In constant time: a loop of 2 pi steps never ends for a huge

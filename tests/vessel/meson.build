@@ -24,6 +24,13 @@ test_swe_current = executable('test_swe_current', 'test_swe_current.c', dependen
 test('test_swe_current', test_swe_current, args : [swe_test_sweep[0], swe_test_event[0]], suite : ['vessel', 'unit'],
   workdir : meson.current_build_dir(), timeout : 120)
 
+# failure runs: dead-ship drift in current and wind, blackout, steering failures, failure to turn,
+# contact on the Bosphorus mesh of the coarse sweep, and the wind of the scenarios
+test_failure = executable('test_failure', 'test_failure.c', 'scenario_analytic.c', dependencies : bogaz_vessel_dep,
+  include_directories : test_inc)
+test('test_failure', test_failure, args : [swe_test_sweep[0], swe_test_event[0]], suite : ['vessel', 'unit'],
+  workdir : meson.current_build_dir(), timeout : 180)
+
 write_scenario = executable('write_scenario', 'write_scenario.c', 'scenario_analytic.c', dependencies : bogaz_vessel_dep,
   include_directories : test_inc)
 if python3.found()
