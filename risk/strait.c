@@ -22,15 +22,15 @@ struct _p_RiskStrait {
   RiskRegion      *region;
   RiskLine        *station;
   PetscInt         nbend, *bend_region;
-  PetscReal       *bend_dist[2];
-  PetscReal        speed[2]; /* calm-water speeds, m/s */
-  PetscInt         nship, next_slot;
-  PetscReal        ship_loa[MAXSHIPS];
-  Ship             ship[MAXSHIPS];
-  char             autopilot[64];                /* the runs' autopilot type; "" until set or resolved */
-  PetscBool        autopilot_resolved;           /* autopilot is the type the runs' autopilots get (options applied) */
-  char             scenario[PETSC_MAX_PATH_LEN]; /* the scenario file */
-  PetscReal        t_entry;                      /* transient scenarios: when the traffic enters the strait, s */
+  PetscReal *bend_dist[2], *bend_s[2], *bend_side[2]; /* per direction: straight-ahead distance to the shore, route arc length, side of the turn */
+  PetscReal  speed[2];                                /* calm-water speeds, m/s */
+  PetscInt   nship, next_slot;
+  PetscReal  ship_loa[MAXSHIPS];
+  Ship       ship[MAXSHIPS];
+  char       autopilot[64];                /* the runs' autopilot type; "" until set or resolved */
+  PetscBool  autopilot_resolved;           /* autopilot is the type the runs' autopilots get (options applied) */
+  char       scenario[PETSC_MAX_PATH_LEN]; /* the scenario file */
+  PetscReal  t_entry;                      /* transient scenarios: when the traffic enters the strait, s */
 };
 
 #define MAXLINE_R RISK_MAX_LINES /* a region's checklines and its exit station */
@@ -186,6 +186,45 @@ static PetscErrorCode Hull(void *ctx, PetscReal loa, PetscReal *B, PetscReal *T)
   PetscFunctionReturn(0);
 }
 
+/* A ship state in a run's record (RISK_RUN_STATE values) and back. */
+static void PackState(const ShipState *st, PetscReal v[RISK_RUN_STATE])
+{
+  v[0] = st->t, v[1] = st->x, v[2] = st->y, v[3] = st->psi, v[4] = st->u, v[5] = st->v, v[6] = st->r, v[7] = st->delta;
+}
+
+static void UnpackState(const PetscReal v[RISK_RUN_STATE], ShipState *st)
+{
+  PetscMemzero(st, sizeof(*st));
+  st->t = v[0], st->x = v[1], st->y = v[2], st->psi = v[3], st->u = v[4], st->v = v[5], st->r = v[6], st->delta = v[7];
+  st->hint[0] = st->hint[1] = st->hint[2] = -1;
+}
+
+/* The autopilot of a run (and of its failure runs): the strait's type, the -ap_* options, the
+   run's pilot errors, the direction's route. */
+static PetscErrorCode RunAutopilot(RiskStrait R, Ship ship, PetscInt dir, PetscReal eps, PetscReal tau, ShipAutopilot *ap)
+{
+  PetscFunctionBegin;
+  PetscCall(ShipAutopilotCreate(ship, ap));
+  if (R->autopilot[0]) PetscCall(ShipAutopilotSetType(*ap, R->autopilot));
+  /* the -ap_* options, then the run's pilot errors (the traffic's, never an option's) */
+  PetscCall(ShipAutopilotSetFromOptions(*ap));
+  PetscCall(ShipAutopilotSetPilotErrors(*ap, eps, tau));
+  PetscCall(ShipAutopilotSetRoute(*ap, R->route[dir]));
+  PetscCall(ShipAutopilotSetUp(*ap));
+  PetscFunctionReturn(0);
+}
+
+/* The field as a ship entering at t_entry meets it on reaching region r's entrance. */
+static PetscErrorCode RunTimeShift(RiskStrait R, PetscInt dir, PetscInt r)
+{
+  PetscInt  s_in = dir == RISK_NORTH ? r : r + 1, s_first = dir == RISK_NORTH ? 0 : R->nstation - 1;
+  PetscReal ahead = PetscAbsReal(R->station[s_in].chainage - R->station[s_first].chainage);
+
+  PetscFunctionBegin;
+  PetscCall(BogazCurrentSetTimeShift(R->cur, R->t_entry + ahead / R->speed[dir]));
+  PetscFunctionReturn(0);
+}
+
 /* One region's run with the vessel module: start on the entrance station at x_in, sail the
    direction's route with the autopilot and the pilot errors to just past the exit station. */
 static PetscErrorCode Run(void *ctx, PetscInt dir, PetscInt r, PetscReal loa, PetscReal x_in, PetscReal heading, PetscReal stw, PetscReal eps,
@@ -202,13 +241,7 @@ static PetscErrorCode Run(void *ctx, PetscInt dir, PetscInt r, PetscReal loa, Pe
 
   PetscFunctionBegin;
   PetscCall(GetShip(R, loa, &ship));
-  PetscCall(ShipAutopilotCreate(ship, &ap));
-  if (R->autopilot[0]) PetscCall(ShipAutopilotSetType(ap, R->autopilot));
-  /* the -ap_* options, then the run's pilot errors (the traffic's, never an option's) */
-  PetscCall(ShipAutopilotSetFromOptions(ap));
-  PetscCall(ShipAutopilotSetPilotErrors(ap, eps, tau));
-  PetscCall(ShipAutopilotSetRoute(ap, R->route[dir]));
-  PetscCall(ShipAutopilotSetUp(ap));
+  PetscCall(RunAutopilot(R, ship, dir, eps, tau, &ap));
   LinePoint(in, x_in, p);
   ShipRouteProject(R->route[dir], p[0], p[1], &seg, &s0, &off);
   {
@@ -241,20 +274,26 @@ static PetscErrorCode Run(void *ctx, PetscInt dir, PetscInt r, PetscReal loa, Pe
   spec.tmax     = 3 * (s1 - s0 + 150) / R->speed[dir] + 600;
   spec.heading0 = heading; /* NAN in the first region: the route's heading */
   spec.speed0   = stw;     /* NAN in the first region: the calm-water speed */
-  /* the field as a ship entering at t_entry meets it on reaching this region's entrance */
-  {
-    PetscInt  s_in = dir == RISK_NORTH ? r : r + 1, s_first = dir == RISK_NORTH ? 0 : R->nstation - 1;
-    PetscReal ahead = PetscAbsReal(R->station[s_in].chainage - R->station[s_first].chainage);
-    PetscCall(BogazCurrentSetTimeShift(R->cur, R->t_entry + ahead / R->speed[dir]));
-  }
+  PetscCall(RunTimeShift(R, dir, r));
   PetscCall(ShipTransitRun(ship, ap, R->cur, R->route[dir], R->geom, &spec, &res));
   for (PetscInt k = 0; k < nc; k++) {
-    PetscInt gi  = R->check_of[r * MAXLINE_R + (dir == RISK_NORTH ? k : nc - 1 - k)];
+    PetscInt gi = R->check_of[r * MAXLINE_R + (dir == RISK_NORTH ? k : nc - 1 - k)];
+    PackState(&res.check[gi].state, run->state[nl]);
     run->x[nl++] = res.check[gi].crossed ? res.check[gi].along : NAN;
   }
   {
-    PetscInt si  = dir == RISK_NORTH ? r + 1 : r;
+    PetscInt si = dir == RISK_NORTH ? r + 1 : r;
+    PackState(&res.station[si].state, run->state[nl]);
     run->x[nl++] = res.station[si].crossed ? res.station[si].along : NAN;
+  }
+  {
+    /* the state the transit started from (as ShipTransitRun makes it: on the route at the
+       entrance's arc length, offset to the entrance point) */
+    ShipState st;
+    PetscReal q0[2], h0;
+    ShipRoutePoint(R->route[dir], s0, q0, &h0);
+    PetscCall(ShipStateInit(ship, R->cur, 0, p[0], p[1], heading == heading ? heading : h0, stw > 0 ? stw : R->speed[dir], &st));
+    PackState(&st, run->start);
   }
   run->nline        = nl;
   run->contact      = (PetscBool)(res.event.type != SHIP_EVENT_NONE || !(run->x[nl - 1] == run->x[nl - 1]));
@@ -275,6 +314,109 @@ static PetscErrorCode Run(void *ctx, PetscInt dir, PetscInt r, PetscReal loa, Pe
     run->mean_sog     = sum / res.ntrack;
   } else run->exit_heading = run->exit_stw = run->mean_sog = NAN;
   PetscCall(ShipTransitResultReset(&res));
+  PetscCall(ShipAutopilotDestroy(&ap));
+  PetscFunctionReturn(0);
+}
+
+/* A failure run of a region's run (RiskFailFn): the vessel module's failure run from the run's
+   state, with a fresh autopilot of the run's pilot errors; the track sampled for the study. A
+   contact where the hull has left the water through an open boundary (away from every wall) is
+   no casualty: she has left the strait's field. */
+static PetscErrorCode Fail(void *ctx, PetscInt dir, PetscInt r, PetscReal loa, PetscReal eps, PetscReal tau, const RiskRun *run, const RiskFailure *f,
+                           RiskFailureTrack *tr)
+{
+  RiskStrait        R    = (RiskStrait)ctx;
+  Ship              ship = NULL;
+  ShipAutopilot     ap;
+  ShipFailureSpec   spec;
+  ShipFailureResult res;
+  ShipState         st0;
+  ShipParticulars   par;
+  const ShipRoute   other = R->route[1 - dir];
+  PetscReal         n, h_other = 0;
+
+  PetscFunctionBegin;
+  tr->n         = 0;
+  tr->t_contact = PETSC_INFINITY;
+  PetscCall(GetShip(R, loa, &ship));
+  PetscCall(ShipGetParticulars(ship, &par));
+  PetscCall(RunAutopilot(R, ship, dir, eps, tau, &ap));
+  PetscCall(RunTimeShift(R, dir, r));
+  PetscCall(ShipPropellerForSpeed(ship, R->speed[dir], &n));
+  PetscCall(ShipFailureSpecDefault(&spec));
+  spec.n       = n;
+  spec.horizon = f->horizon;
+  spec.dt_out  = 5;
+  spec.windage = f->windage;
+  switch (f->type) {
+  case RISK_FAILURE_BLACKOUT: spec.type = SHIP_FAILURE_BLACKOUT; break;
+  case RISK_FAILURE_RUDDER_STUCK: spec.type = SHIP_FAILURE_RUDDER_STUCK; break;
+  case RISK_FAILURE_HARD_PORT:
+  case RISK_FAILURE_HARD_STARBOARD:
+    spec.type = SHIP_FAILURE_RUDDER_HARD_OVER;
+    spec.side = f->type == RISK_FAILURE_HARD_PORT ? -1 : 1;
+    break;
+  case RISK_FAILURE_NO_TURN: spec.type = SHIP_FAILURE_NO_TURN; break;
+  }
+  if (f->type != RISK_FAILURE_NO_TURN) {
+    PetscCheck(f->line >= 0 && f->line < run->nline, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE,
+               "failure at line %" PetscInt_FMT " of a run of %" PetscInt_FMT " lines", f->line, run->nline);
+    UnpackState(run->state[f->line], &st0);
+    spec.engine_stop = f->engine_stop;
+  } else {
+    /* the turn begins a look-ahead before the bend: the failure starts from the last state of the
+       run before that point */
+    PetscReal look, sb = R->bend_s[dir][f->bend], s, e;
+    PetscInt  seg = -1, best = -1;
+    PetscCall(ShipAutopilotGetLookAhead(ap, &look));
+    spec.hold_from_s = sb - look;
+    spec.side        = R->bend_side[dir][f->bend];
+    spec.hold        = f->hold;
+    spec.s_end       = sb + 1500;
+    UnpackState(run->start, &st0);
+    for (PetscInt k = 0; k < run->nline && run->x[k] == run->x[k]; k++) {
+      ShipRouteProject(R->route[dir], run->state[k][1], run->state[k][2], &seg, &s, &e);
+      if (s < spec.hold_from_s) best = k;
+    }
+    if (best >= 0) UnpackState(run->state[best], &st0);
+    seg = -1;
+    ShipRouteProject(R->route[dir], st0.x, st0.y, &seg, &s, &e);
+    if (s >= spec.hold_from_s) spec.hold_from_s = s + 1; /* the turn begins before the region: the failure starts at once */
+  }
+  PetscCall(ShipFailureRun(ship, ap, R->cur, R->route[dir], &st0, &spec, &res));
+  if (res.t_fail == res.t_fail && res.ntrack > 0) {
+    PetscInt seg = -1, m = PetscMin(res.ntrack, RISK_FAILURE_SAMPLES);
+    if (res.event.type != SHIP_EVENT_NONE) {
+      /* a hull point out of the water far from any wall has left through an open boundary */
+      PetscReal wall = BogazCurrentWallDistance(R->cur, res.event.x, res.event.y);
+      if (wall <= par.B || res.event.type == SHIP_EVENT_GROUNDING) tr->t_contact = res.event.t - res.t_fail;
+    }
+    for (PetscInt i = 0; i < m; i++) {
+      const PetscReal *q = &res.track[SHIP_FAILURE_TRACK_COLS * i];
+      PetscReal        s, e, half = 0, p[2];
+      tr->t[i]       = q[0];
+      tr->depth[i]   = q[6];
+      tr->sog[i]     = q[5];
+      tr->in_lane[i] = 0;
+      tr->width[i] = tr->lane_width[i] = tr->v_along[i] = 0;
+      ShipRouteProject(other, q[1], q[2], &seg, &s, &e);
+      PetscCall(ShipTransitLaneHalfWidth(R->geom, q[1], q[2], &half));
+      if (PetscAbsReal(e) < half) {
+        PetscReal vx = 0, vy = 0;
+        ShipRoutePoint(other, s, p, &h_other);
+        if (i + 1 < res.ntrack) {
+          const PetscReal *q1 = q + SHIP_FAILURE_TRACK_COLS;
+          if (q1[0] > q[0]) vx = (q1[1] - q[1]) / (q1[0] - q[0]), vy = (q1[2] - q[2]) / (q1[0] - q[0]);
+        }
+        tr->in_lane[i]    = 1;
+        tr->lane_width[i] = 2 * half;
+        tr->width[i]      = par.loa * PetscAbsReal(PetscSinReal(q[3] - h_other)) + par.B * PetscAbsReal(PetscCosReal(q[3] - h_other));
+        tr->v_along[i]    = vx * PetscSinReal(h_other) + vy * PetscCosReal(h_other);
+      }
+    }
+    tr->n = m;
+  }
+  PetscCall(ShipFailureResultReset(&res));
   PetscCall(ShipAutopilotDestroy(&ap));
   PetscFunctionReturn(0);
 }
@@ -340,6 +482,7 @@ PetscErrorCode RiskStraitCreate(MPI_Comm comm, const char geometry[], const char
      each direction's incoming course (failure to turn, IWRAP category II) */
   PetscCall(BogazGeometryGetManoeuvrePoints(R->geom, &nmp, &mp));
   PetscCall(PetscMalloc3(nmp + 1, &R->bend_region, nmp + 1, &R->bend_dist[0], nmp + 1, &R->bend_dist[1]));
+  PetscCall(PetscMalloc4(nmp + 1, &R->bend_s[0], nmp + 1, &R->bend_s[1], nmp + 1, &R->bend_side[0], nmp + 1, &R->bend_side[1]));
   R->nbend = 0;
   for (PetscInt k = 0; k < nmp; k++) {
     PetscInt  b = R->nbend;
@@ -353,9 +496,13 @@ PetscErrorCode RiskStraitCreate(MPI_Comm comm, const char geometry[], const char
       PetscInt  seg = -1;
       PetscReal sr, e, p[2], h;
       ShipRouteProject(R->route[dir], mp[k].xy[0], mp[k].xy[1], &seg, &sr, &e);
+      PetscReal ho;
       ShipRoutePoint(R->route[dir], PetscMax(0.0, sr - 300), p, &h); /* the incoming course */
+      ShipRoutePoint(R->route[dir], sr + 300, p, &ho);               /* the outgoing one */
       ShipRoutePoint(R->route[dir], sr, p, NULL);
       R->bend_dist[dir][b] = RiskRayToShore(R->cur, p, h);
+      R->bend_s[dir][b]    = sr;
+      R->bend_side[dir][b] = remainder(ho - h, 2 * PETSC_PI) >= 0 ? 1 : -1;
     }
     R->nbend++;
   }
@@ -472,6 +619,7 @@ PetscErrorCode RiskStraitSetUpStudy(RiskStrait R, RiskStudy study)
   PetscCall(RiskStudySetRegions(study, R->nregion, R->region, R->station));
   PetscCall(RiskStudySetBends(study, R->nbend, R->bend_region, R->bend_dist[0], R->bend_dist[1]));
   PetscCall(RiskStudySetRunner(study, Run, Hull, R));
+  PetscCall(RiskStudySetFailureRunner(study, Fail));
   PetscFunctionReturn(0);
 }
 
@@ -499,6 +647,7 @@ PetscErrorCode RiskStraitDestroy(RiskStrait *strait)
   PetscCall(PetscFree(R->station));
   PetscCall(PetscFree2(R->check_of, R->ncheck_r));
   PetscCall(PetscFree3(R->bend_region, R->bend_dist[0], R->bend_dist[1]));
+  PetscCall(PetscFree4(R->bend_s[0], R->bend_s[1], R->bend_side[0], R->bend_side[1]));
   PetscCall(ShipRouteDestroy(&R->route[0]));
   PetscCall(ShipRouteDestroy(&R->route[1]));
   PetscCall(BogazCurrentDestroy(&R->cur));

@@ -43,7 +43,7 @@ struct _p_RiskStudy {
   /* failure runs: branch spacing (m), horizon (s; NAN: the latest tug response, else 1 h), engine-stop
      delay nodes, whether every run branches (else the runs of the middle error bins, standing for
      their position bin), the rates set by options (NAN: the traffic's) */
-  PetscReal  fail_spacing, fail_horizon, blackout_rate, steering_rate;
+  PetscReal  fail_spacing, fail_horizon, blackout_rate, steering_rate, fail_fraction;
   PetscInt   fail_ndelay;
   PetscBool  fail_all;
   PetscInt64 fail_runs;
@@ -169,6 +169,7 @@ PetscErrorCode RiskStudyCreate(MPI_Comm comm, RiskStudy *study)
   S->seed          = 20031994;
   S->cell          = 1.0;
   S->fail_spacing  = 500;
+  S->fail_fraction = 0.1;
   S->fail_horizon  = NAN;
   S->fail_ndelay   = 2;
   S->blackout_rate = NAN;
@@ -436,6 +437,10 @@ PetscErrorCode RiskStudySetFromOptions(RiskStudy S)
   PetscCall(PetscOptionsBool("-risk_failure_all_errors",
                              "branch failures off every run of the discretised method (default: the runs of the middle pilot-error bins)",
                              "RiskStudySetFromOptions", S->fail_all, &S->fail_all, NULL));
+  PetscCall(
+    PetscOptionsReal("-risk_failure_fraction",
+                     "sampled methods: the share of the ships' region runs that branch failure runs (drawn; their figures weighted by its inverse)",
+                     "RiskStudySetFromOptions", S->fail_fraction, &S->fail_fraction, NULL));
   PetscCall(PetscOptionsReal("-risk_blackout_per_hour",
                              "blackout rate per hour of sailing instead of the traffic file's (e.g. 2.016e-3, the Bosphorus count)",
                              "RiskStudySetFromOptions", S->blackout_rate, &S->blackout_rate, NULL));
@@ -444,6 +449,8 @@ PetscErrorCode RiskStudySetFromOptions(RiskStudy S)
   PetscOptionsEnd();
   PetscCheck(S->fail_spacing > 0, S->comm, PETSC_ERR_ARG_OUTOFRANGE, "-risk_failure_spacing must be positive, got %g", (double)S->fail_spacing);
   PetscCheck(!(S->fail_horizon <= 0), S->comm, PETSC_ERR_ARG_OUTOFRANGE, "-risk_failure_horizon must be positive, got %g", (double)S->fail_horizon);
+  PetscCheck(S->fail_fraction > 0 && S->fail_fraction <= 1, S->comm, PETSC_ERR_ARG_OUTOFRANGE, "-risk_failure_fraction must be in (0, 1], got %g",
+             (double)S->fail_fraction);
   PetscCheck(S->fail_ndelay >= 1 && S->fail_ndelay <= 16, S->comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-risk_failure_delay_nodes must be 1 to 16, got %" PetscInt_FMT, S->fail_ndelay);
   PetscCheck(!(S->blackout_rate < 0 || S->blackout_rate > 1), S->comm, PETSC_ERR_ARG_OUTOFRANGE, "-risk_blackout_per_hour %g is not a rate in [0, 1]",
@@ -1345,13 +1352,15 @@ static PetscErrorCode SampleRuns(RiskStudy S, int dir, const PetscInt *perm, Pet
       PetscCall(PetscMemzero(&run, sizeof(run)));
       PetscCall(S->run(S->ctx, dir, r, loa, x, hd, sg, eps, tau, &run));
       PackRun(&run, nline, R);
-      if (Failing(S)) {
-        /* the failure's time, mode and delay, and the hold at each bend: plain draws of their own
-           streams (not stratified) */
+      if (Failing(S) && Uniform(S->seed, 800000 + 1000 * (PetscInt64)dir + step, i) < S->fail_fraction) {
+        /* a drawn share of the runs branches failure runs, weighted by its inverse: the failure's
+           time, mode and delay, and the hold at each bend are plain draws of their own streams
+           (not stratified) */
         PetscReal *u;
-        PetscCall(PetscMalloc1(3 + S->nbend + 1, &u));
-        for (PetscInt q = 0; q < 3 + S->nbend; q++) u[q] = Uniform(S->seed, 700000 + 1000 * (PetscInt64)dir + step, (PetscInt64)i * 4096 + q);
+        PetscCall(PetscMalloc1(4 + S->nbend, &u));
+        for (PetscInt q = 0; q < 4 + S->nbend; q++) u[q] = Uniform(S->seed, 700000 + 1000 * (PetscInt64)dir + step, (PetscInt64)i * 4096 + q);
         PetscCall(RunFailures(S, dir, r, loa, eps, tau, &run, u, nline, R));
+        for (PetscInt q = 0; q < RISK_NFIG; q++) R[RECFIG(nline) + q] /= S->fail_fraction;
         PetscCall(PetscFree(u));
       }
       if (run.contact || !(R[nline - 1] == R[nline - 1])) break; /* the later regions are never read */

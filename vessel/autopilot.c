@@ -103,6 +103,14 @@ PetscErrorCode ShipAutopilotSetRoute(ShipAutopilot ap, ShipRoute route)
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode ShipAutopilotGetLookAhead(ShipAutopilot ap, PetscReal *dist)
+{
+  PetscFunctionBegin;
+  PetscCheck(ap->lookahead > 0, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONGSTATE, "the automatic look-ahead is known after ShipAutopilotSetUp");
+  *dist = ap->lookahead;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode ShipAutopilotSetLookAhead(ShipAutopilot ap, PetscReal dist)
 {
   PetscFunctionBegin;

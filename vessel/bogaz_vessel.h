@@ -270,6 +270,8 @@ PetscErrorCode ShipAutopilotGetPilotErrors(ShipAutopilot ap, PetscReal *epsilon,
 PetscErrorCode ShipAutopilotSetRoute(ShipAutopilot ap, ShipRoute route);
 /* Look-ahead distance of the destination point, m (default 6 L within [300 m, 800 m]). */
 PetscErrorCode ShipAutopilotSetLookAhead(ShipAutopilot ap, PetscReal dist);
+/* The look-ahead the autopilot steers with (after ShipAutopilotSetUp: the automatic one resolved). */
+PetscErrorCode ShipAutopilotGetLookAhead(ShipAutopilot ap, PetscReal *dist);
 /* Options (prefix -ap_): -ap_type, -ap_epsilon, -ap_tau, -ap_lookahead, -ap_newton_max_it. */
 PetscErrorCode ShipAutopilotSetFromOptions(ShipAutopilot ap);
 PetscErrorCode ShipAutopilotSetUp(ShipAutopilot ap);

@@ -47,6 +47,8 @@ typedef struct {
   PetscInt64       fail_runs;
 } Outcome;
 
+static PetscReal fraction = 1; /* of the sampled runs that branch failure runs */
+
 static PetscErrorCode Study(const RiskTraffic *T, RiskTestStrait *C, RiskMethod method, PetscReal spacing, PetscInt nbend, const PetscInt bregion[],
                             Outcome *out)
 {
@@ -80,8 +82,11 @@ static PetscErrorCode Study(const RiskTraffic *T, RiskTestStrait *C, RiskMethod 
   PetscCall(RiskStudySetSamples(S, 4000, 11));
   PetscCall(PetscSNPrintf(opt, sizeof(opt), "%.17g", (double)spacing));
   PetscCall(PetscOptionsSetValue(NULL, "-risk_failure_spacing", opt));
+  PetscCall(PetscSNPrintf(opt, sizeof(opt), "%.17g", (double)fraction));
+  PetscCall(PetscOptionsSetValue(NULL, "-risk_failure_fraction", opt));
   PetscCall(RiskStudySetFromOptions(S));
   PetscCall(PetscOptionsClearValue(NULL, "-risk_failure_spacing"));
+  PetscCall(PetscOptionsClearValue(NULL, "-risk_failure_fraction"));
   PetscCall(RiskStudyRun(S));
   PetscCall(RiskStudyGetTotals(S, &tot));
   out->tot = *tot;
@@ -178,6 +183,15 @@ static PetscErrorCode Run(void)
            "Monte Carlo: %.6g [%.6g, %.6g], expected %.6g", (double)o1.tot.accidents[RISK_ACCIDENT_DRIFT_GROUNDING],
            (double)o1.tot.accidents_ci[RISK_ACCIDENT_DRIFT_GROUNDING][0], (double)o1.tot.accidents_ci[RISK_ACCIDENT_DRIFT_GROUNDING][1],
            (double)mean);
+    /* a quarter of the runs branching, weighted by 4: the same expectation, a wider interval */
+    fraction = 0.25;
+    PetscCall(Study(&Tn, &C, RISK_METHOD_MONTECARLO, 500, 0, NULL, &o));
+    fraction = 1;
+    EXPECT(o.tot.accidents_ci[RISK_ACCIDENT_DRIFT_GROUNDING][0] <= mean && mean <= o.tot.accidents_ci[RISK_ACCIDENT_DRIFT_GROUNDING][1] &&
+             o.fail_runs < 0.4 * o1.fail_runs,
+           "Monte Carlo, a quarter of the runs failing: %.6g [%.6g, %.6g], expected %.6g; %lld failure runs against %lld",
+           (double)o.tot.accidents[RISK_ACCIDENT_DRIFT_GROUNDING], (double)o.tot.accidents_ci[RISK_ACCIDENT_DRIFT_GROUNDING][0],
+           (double)o.tot.accidents_ci[RISK_ACCIDENT_DRIFT_GROUNDING][1], (double)mean, (long long)o.fail_runs, (long long)o1.fail_runs);
   }
 
   /* 3. tugs (300-600 s, uniform) stop her: contact after 400 s, P = 2/3 */
