@@ -15,8 +15,8 @@ extern "C" {
 /* ------------------------------------------------------------------------------------- */
 typedef enum {
   BOGAZ_BC_WALL       = 1, /* coast or closed mouth: slip wall */
-  BOGAZ_BC_OPEN_NORTH = 2, /* open boundary at the north (Black Sea) end */
-  BOGAZ_BC_OPEN_SOUTH = 3  /* open boundary at the south (Marmara) end */
+  BOGAZ_BC_OPEN_NORTH = 2, /* open boundary at the end the centreline runs to (the Black Sea end of the Bosphorus) */
+  BOGAZ_BC_OPEN_SOUTH = 3  /* open boundary at the end the centreline starts from (the Marmara end) */
 } BogazBoundaryTag;
 
 /* Name of a tag ("wall", "open-north", "open-south"), NULL for an invalid tag. */
@@ -62,6 +62,12 @@ typedef struct {
 
 typedef struct _p_BogazGeometry *BogazGeometry;
 
+/* How far (m) outside the water polygon an end of the centreline may lie and still count as on
+   its open edge: the format puts the ends on the open edges, and GeoJSON positions written to 7
+   decimal places (1e-7 deg, 11 mm of latitude) move a point by up to 6 mm. 10 mm, far below any
+   mesh size (metres), so that an end within it is on the edge for every purpose of the mesh. */
+#define BOGAZ_OPEN_END_TOLERANCE 0.010
+
 /* Read a strait folder (water.geojson, routes.geojson, stations.geojson, regions.geojson,
    checklines.geojson, manoeuvre_points.geojson, bathymetry.json) and project it to the CRS
    named in its files (UTM 35N, EPSG:32635, for the Bosphorus). Every file is validated;
@@ -88,8 +94,20 @@ PetscErrorCode BogazGeometryToLonLat(BogazGeometry geom, PetscInt n, const Petsc
    at s to the nearest wall, i.e. the diameter of the largest wall-free circle centred there. */
 PetscErrorCode BogazGeometryWidth(BogazGeometry geom, PetscReal s, PetscReal *width);
 /* Chainage (m) of (x, y) projected on the centreline, and the signed offset (m, positive to the
-   left of the south-to-north centreline, i.e. towards the west/European shore). */
+   left of the centreline looking from its open-south to its open-north end; the west/European
+   shore of the Bosphorus). */
 PetscErrorCode BogazGeometryChainage(BogazGeometry geom, PetscReal x, PetscReal y, PetscReal *s, PetscReal *offset);
+/* strait.json's `name`. */
+PetscErrorCode BogazGeometryGetName(BogazGeometry geom, const char **name);
+/* What lies beyond the open-north and open-south ends (strait.json's `north` and `south`, e.g.
+   "Black Sea"; "open-north end" / "open-south end" when absent). Either pointer may be NULL.
+   "north" and "south" name the ends by the centreline's direction, not the compass: the
+   centreline runs from the open-south end (chainage 0) to the open-north end, whichever way
+   they face. */
+PetscErrorCode BogazGeometryGetEndNames(BogazGeometry geom, const char **north, const char **south);
+/* Latitude (deg) of the strait for the Coriolis parameter: strait.json's `latitude_deg`, else the
+   latitude of the centreline's middle. */
+PetscErrorCode BogazGeometryGetLatitude(BogazGeometry geom, PetscReal *latitude_deg);
 /* One-line description of the depth model ("analytic depth model ..."). */
 PetscErrorCode BogazGeometryGetBathymetryLabel(BogazGeometry geom, const char **label);
 
@@ -326,6 +344,8 @@ typedef struct {
   PetscBool   coriolis;
   PetscReal   coriolis_f; /* 1/s (0 when off) */
   PetscBool   advection;
+  const char *level_datum;           /* "south" or "mean" (solver/FORMAT.md); NULL: not written */
+  const char *end_north, *end_south; /* what lies beyond the open ends (strait.json); NULL: not written */
   const char *water_column;
   PetscReal   upper_layer_thickness, h_min; /* m */
   PetscReal   rho_air, wind_drag_coefficient;

@@ -6,6 +6,7 @@
 #include <math.h>
 #include <proj.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 static PetscInt64 GeometrySerial = 0;
@@ -15,7 +16,9 @@ struct _p_BogazGeometry {
   PetscInt64     serial; /* unique within the process, for caches of derived data */
   char           folder[PETSC_MAX_PATH_LEN];
   char           name[128];
-  char           crs[64];
+  char           crs[256];
+  char           end_name[2][128]; /* strait.json's `north` and `south`: what lies beyond the open ends */
+  PetscReal      latitude;         /* deg: strait.json's `latitude_deg`, else the centreline's middle */
   PJ_CONTEXT    *pjctx;
   PJ            *pj; /* lon/lat -> projected, normalised to (lon, lat) axis order */
   BogazPolygon  *water;
@@ -28,11 +31,15 @@ struct _p_BogazGeometry {
   PetscReal *cum;    /* cumulative length at centreline vertices */
   PetscInt   nwidth; /* width table every width_ds metres of chainage */
   PetscReal  width_ds, *width;
-  /* analytic depth model */
-  char       depth_label[256];
-  PetscInt   nthalweg;
-  PetscReal *thalweg; /* pairs (s, depth) */
-  PetscReal  shore_depth;
+  /* depth model (bathymetry.json's `model`) */
+  const struct DepthModel *depth_model;
+  char                     depth_label[256];
+  PetscInt                 nthalweg;
+  PetscReal               *thalweg; /* thalweg-parabolic: pairs (s, depth) */
+  PetscReal                shore_depth;
+  PetscInt                 grid_n[2]; /* xyz-grid: nodes in x and y */
+  PetscReal                grid_x0[2], grid_dx[2], *grid_z, grid_min_depth;
+  PetscBool                grid_lonlat; /* grid coordinates lon/lat (deg) rather than the strait's CRS */
 };
 
 static const char *route_roles[3] = {"centreline", "northbound", "southbound"};
@@ -242,8 +249,9 @@ static PetscErrorCode LineProperties(cJSON *f, BogazLine *L)
   PetscFunctionReturn(0);
 }
 
-/* Read every feature of a file that is a LineString (or Point, for points) into lines. */
-static PetscErrorCode ReadLines(BogazGeometry G, const char file[], const char type[], PetscInt *n, BogazLine **lines)
+/* Read every feature of a file that is a LineString (or Point, for points) into lines; an empty
+   FeatureCollection is refused unless allow_empty (a straight strait has no manoeuvre points). */
+static PetscErrorCode ReadLines(BogazGeometry G, const char file[], const char type[], PetscBool allow_empty, PetscInt *n, BogazLine **lines)
 {
   cJSON   *root, *features, *f;
   PetscInt k = 0;
@@ -252,8 +260,8 @@ static PetscErrorCode ReadLines(BogazGeometry G, const char file[], const char t
   PetscCall(ReadJSON(G->folder, file, &root));
   PetscCall(FeatureList(root, file, &features));
   *n = cJSON_GetArraySize(features);
-  PetscCheck(*n >= 1, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: no features", file);
-  PetscCall(PetscCalloc1(*n, lines));
+  PetscCheck(*n >= 1 || allow_empty, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: no features", file);
+  PetscCall(PetscCalloc1(*n + 1, lines));
   cJSON_ArrayForEach(f, features)
   {
     cJSON *coords;
@@ -325,8 +333,9 @@ static void CentrelineAt(BogazGeometry G, PetscReal s, PetscReal p[2])
   }
 }
 
-/* Distance from p to the nearest wall edge of the water polygon (open edges excluded). */
-static PetscReal WallDistance(const BogazPolygon *w, const PetscReal p[2])
+/* Distance from p to the nearest edge of the water polygon whose tag is (open = false) or is not
+   (open = true) a wall. */
+static PetscReal EdgeDistance(const BogazPolygon *w, const PetscReal p[2], PetscBool open)
 {
   PetscReal best = PETSC_MAX_REAL;
   for (PetscInt r = 0; r < w->nring; r++) {
@@ -335,13 +344,16 @@ static PetscReal WallDistance(const BogazPolygon *w, const PetscReal p[2])
       PetscInt  j  = (i + 1 < e) ? i + 1 : s;
       PetscReal ax = w->xy[2 * i], ay = w->xy[2 * i + 1], dx = w->xy[2 * j] - ax, dy = w->xy[2 * j + 1] - ay;
       PetscReal l2 = dx * dx + dy * dy, t = l2 > 0 ? ((p[0] - ax) * dx + (p[1] - ay) * dy) / l2 : 0;
-      if (w->tag[i] != BOGAZ_BC_WALL) continue;
+      if ((w->tag[i] != BOGAZ_BC_WALL) != open) continue;
       t    = PetscMax(0.0, PetscMin(1.0, t));
       best = PetscMin(best, PetscSqr(ax + t * dx - p[0]) + PetscSqr(ay + t * dy - p[1]));
     }
   }
   return PetscSqrtReal(best);
 }
+
+/* Distance from p to the nearest wall edge of the water polygon (open edges excluded). */
+static PetscReal WallDistance(const BogazPolygon *w, const PetscReal p[2]) { return EdgeDistance(w, p, PETSC_FALSE); }
 
 static PetscErrorCode BuildWidthTable(BogazGeometry G)
 {
@@ -361,8 +373,17 @@ static PetscErrorCode BuildWidthTable(BogazGeometry G)
   for (PetscInt k = 0; k < G->nwidth; k++) {
     PetscReal s = PetscMin(k * G->width_ds, L), p[2];
     CentrelineAt(G, s, p);
-    PetscCheck(BogazPolygonContains_Private(G->water, p[0], p[1]), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
-               "routes.geojson: the centreline leaves the water at chainage %.0f m", (double)s);
+    if (k == 0 || k == G->nwidth - 1) {
+      /* the ends lie on the open edges by the format, where the containment test's half-open rule
+         and the rounding of the positions decide on which side: accept them within the tolerance */
+      PetscReal d = EdgeDistance(G->water, p, PETSC_TRUE);
+      PetscCheck(BogazPolygonContains_Private(G->water, p[0], p[1]) || d <= BOGAZ_OPEN_END_TOLERANCE, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+                 "routes.geojson: the centreline's %s (chainage %.0f m) lies outside the water, %.4g m from the nearest open edge "
+                 "(an end may lie on an open edge within %g m)",
+                 k == 0 ? "first position" : "last position", (double)s, (double)d, (double)BOGAZ_OPEN_END_TOLERANCE);
+    } else
+      PetscCheck(BogazPolygonContains_Private(G->water, p[0], p[1]), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+                 "routes.geojson: the centreline leaves the water at chainage %.0f m", (double)s);
     /* W(s): diameter of the largest wall-free circle centred on the centreline (data/bosphorus/README) */
     G->width[k] = 2 * WallDistance(G->water, p);
   }
@@ -382,21 +403,22 @@ PetscErrorCode BogazGeometryWidth(BogazGeometry G, PetscReal s, PetscReal *width
   PetscFunctionReturn(0);
 }
 
-/* ------------------------------------------------------------ depth model */
+/* ------------------------------------------------------------ depth models */
 
-static PetscErrorCode ReadBathymetry(BogazGeometry G)
+/* A depth model: bathymetry.json's `model` names one; Read takes the rest of the file, DepthAt gives
+   the still-water depth (m, positive down) at (x, y) with d_wall the distance to the nearest wall. */
+struct DepthModel {
+  const char *name;
+  PetscErrorCode (*Read)(BogazGeometry, cJSON *, const char[]);
+  PetscErrorCode (*DepthAt)(BogazGeometry, PetscReal, PetscReal, PetscReal, PetscReal *);
+};
+
+static PetscErrorCode ReadThalweg(BogazGeometry G, cJSON *root, const char file[])
 {
-  cJSON      *root, *t, *pair;
-  const char *file = "bathymetry.json";
-  PetscInt    k    = 0;
+  cJSON   *t, *pair;
+  PetscInt k = 0;
 
   PetscFunctionBegin;
-  PetscCall(ReadJSON(G->folder, file, &root));
-  t = cJSON_GetObjectItemCaseSensitive(root, "model");
-  PetscCheck(cJSON_IsString(t) && !strcmp(t->valuestring, "thalweg-parabolic"), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
-             "%s: 'model' must be \"thalweg-parabolic\"", file);
-  t = cJSON_GetObjectItemCaseSensitive(root, "label");
-  PetscCall(PetscStrncpy(G->depth_label, cJSON_IsString(t) ? t->valuestring : "analytic depth model", sizeof(G->depth_label)));
   t = cJSON_GetObjectItemCaseSensitive(root, "shore_depth_m");
   PetscCheck(cJSON_IsNumber(t) && t->valuedouble > 0 && isfinite(t->valuedouble), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
              "%s: 'shore_depth_m' must be a positive number", file);
@@ -419,11 +441,10 @@ static PetscErrorCode ReadBathymetry(BogazGeometry G)
                "%s: thalweg entry %" PetscInt_FMT " is shallower than the shore depth", file, k);
     k++;
   }
-  cJSON_Delete(root);
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode BogazGeometryDepthAt_Private(BogazGeometry G, PetscReal x, PetscReal y, PetscReal d_wall, PetscReal *depth)
+static PetscErrorCode ThalwegDepthAt(BogazGeometry G, PetscReal x, PetscReal y, PetscReal d_wall, PetscReal *depth)
 {
   PetscReal s, off, W, ht, r;
   PetscInt  k = 0;
@@ -445,6 +466,180 @@ PetscErrorCode BogazGeometryDepthAt_Private(BogazGeometry G, PetscReal x, PetscR
   PetscFunctionReturn(0);
 }
 
+/* Index of v in the lattice x0 + i dx (i = 0..n-1), -1 if it is not on it (to 1e-6 of a step). */
+static PetscInt LatticeIndex(PetscReal v, PetscReal x0, PetscReal dx, PetscInt n)
+{
+  PetscReal f = (v - x0) / dx;
+  PetscInt  i = (PetscInt)PetscFloorReal(f + 0.5);
+  return (i >= 0 && i < n && PetscAbsReal(f - i) <= 1e-6) ? i : -1;
+}
+
+/* A regular grid of depths as x y z text lines (what `gmt grd2xyz` writes), in the strait's CRS
+   (m) or in lon/lat (deg); see data/README.md for the format. */
+static PetscErrorCode ReadGrid(BogazGeometry G, cJSON *root, const char file[])
+{
+  cJSON      *t;
+  char        path[PETSC_MAX_PATH_LEN], line[512];
+  const char *gfile;
+  FILE       *fp;
+  PetscInt    n = 0, cap = 1024, lineno = 0;
+  PetscReal  *pts, lo[2] = {PETSC_MAX_REAL, PETSC_MAX_REAL}, hi[2] = {-PETSC_MAX_REAL, -PETSC_MAX_REAL}, sign;
+
+  PetscFunctionBegin;
+  t = cJSON_GetObjectItemCaseSensitive(root, "file");
+  PetscCheck(cJSON_IsString(t) && t->valuestring[0], PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: 'file' (the x y z grid file) is missing", file);
+  gfile = t->valuestring;
+  t     = cJSON_GetObjectItemCaseSensitive(root, "coordinates");
+  PetscCheck(cJSON_IsString(t) && (!strcmp(t->valuestring, "lonlat") || !strcmp(t->valuestring, "projected")), PETSC_COMM_SELF,
+             PETSC_ERR_FILE_UNEXPECTED, "%s: 'coordinates' must be \"lonlat\" or \"projected\" (the strait's CRS)", file);
+  G->grid_lonlat = (PetscBool)!strcmp(t->valuestring, "lonlat");
+  t              = cJSON_GetObjectItemCaseSensitive(root, "z");
+  PetscCheck(cJSON_IsString(t) && (!strcmp(t->valuestring, "depth") || !strcmp(t->valuestring, "elevation")), PETSC_COMM_SELF,
+             PETSC_ERR_FILE_UNEXPECTED, "%s: 'z' must be \"depth\" (positive down) or \"elevation\" (positive up, GMT's convention)", file);
+  sign = !strcmp(t->valuestring, "depth") ? 1.0 : -1.0;
+  t    = cJSON_GetObjectItemCaseSensitive(root, "min_depth_m");
+  PetscCheck(cJSON_IsNumber(t) && t->valuedouble > 0 && isfinite(t->valuedouble), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+             "%s: 'min_depth_m' (the depth shallower grid values are raised to) must be a positive number", file);
+  G->grid_min_depth = t->valuedouble;
+  PetscCall(PetscSNPrintf(path, sizeof(path), "%s/%s", G->folder, gfile));
+  fp = fopen(path, "r");
+  PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "%s: cannot open the grid file %s", file, path);
+  PetscCall(PetscMalloc1(3 * cap, &pts));
+  while (fgets(line, sizeof(line), fp)) {
+    char  *c = line, *end;
+    double v[3];
+    lineno++;
+    while (*c == ' ' || *c == '\t') c++;
+    if (*c == '#' || *c == '\n' || *c == '\r' || !*c) continue;
+    for (int k = 0; k < 3; k++) {
+      while (*c == ' ' || *c == '\t' || *c == ',') c++;
+      v[k] = strtod(c, &end);
+      if (end == c) {
+        fclose(fp);
+        PetscCall(PetscFree(pts));
+        SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s:%" PetscInt_FMT ": expected three numbers x y z", path, lineno);
+      }
+      c = end;
+    }
+    if (!isfinite(v[0]) || !isfinite(v[1])) {
+      fclose(fp);
+      PetscCall(PetscFree(pts));
+      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s:%" PetscInt_FMT ": x and y must be finite", path, lineno);
+    }
+    if (n == cap) {
+      PetscReal *more;
+      PetscCall(PetscMalloc1(6 * cap, &more));
+      PetscCall(PetscArraycpy(more, pts, 3 * cap));
+      PetscCall(PetscFree(pts));
+      pts = more;
+      cap *= 2;
+    }
+    pts[3 * n] = v[0], pts[3 * n + 1] = v[1], pts[3 * n + 2] = isfinite(v[2]) ? sign * v[2] : NAN;
+    for (int k = 0; k < 2; k++) lo[k] = PetscMin(lo[k], v[k]), hi[k] = PetscMax(hi[k], v[k]);
+    n++;
+  }
+  fclose(fp);
+  PetscCheck(n >= 4, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: %" PetscInt_FMT " grid points; a grid needs at least 2 x 2", path, n);
+  /* the spacing in each direction: the smallest positive gap to the grid's lowest coordinate */
+  for (int k = 0; k < 2; k++) {
+    PetscReal dmin = PETSC_MAX_REAL;
+    for (PetscInt i = 0; i < n; i++)
+      if (pts[3 * i + k] - lo[k] > 1e-9 * (hi[k] - lo[k])) dmin = PetscMin(dmin, pts[3 * i + k] - lo[k]);
+    PetscCheck(dmin < PETSC_MAX_REAL, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: every grid point has the same %c", path, k ? 'y' : 'x');
+    G->grid_x0[k] = lo[k];
+    G->grid_dx[k] = dmin;
+    G->grid_n[k]  = (PetscInt)PetscFloorReal((hi[k] - lo[k]) / dmin + 0.5) + 1;
+  }
+  PetscCheck(G->grid_n[0] * G->grid_n[1] == n, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+             "%s: %" PetscInt_FMT " points do not make a regular %" PetscInt_FMT " x %" PetscInt_FMT " grid (spacing %g, %g)", path, n, G->grid_n[0],
+             G->grid_n[1], (double)G->grid_dx[0], (double)G->grid_dx[1]);
+  PetscCall(PetscMalloc1(n, &G->grid_z));
+  for (PetscInt i = 0; i < n; i++) G->grid_z[i] = PETSC_MAX_REAL; /* not yet seen */
+  for (PetscInt i = 0; i < n; i++) {
+    PetscInt ix = LatticeIndex(pts[3 * i], G->grid_x0[0], G->grid_dx[0], G->grid_n[0]);
+    PetscInt iy = LatticeIndex(pts[3 * i + 1], G->grid_x0[1], G->grid_dx[1], G->grid_n[1]);
+    if (ix < 0 || iy < 0 || G->grid_z[iy * G->grid_n[0] + ix] != PETSC_MAX_REAL) {
+      PetscReal x = pts[3 * i], y = pts[3 * i + 1];
+      PetscCall(PetscFree(pts));
+      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: point %" PetscInt_FMT " (%g, %g) is %s", path, i + 1, (double)x, (double)y,
+              ix < 0 || iy < 0 ? "off the regular grid" : "a repeated grid node");
+    }
+    G->grid_z[iy * G->grid_n[0] + ix] = pts[3 * i + 2];
+  }
+  PetscCall(PetscFree(pts));
+  PetscFunctionReturn(0);
+}
+
+/* Bilinear interpolation in the grid cell holding the point (in the grid's coordinates); a corner
+   without a value (NaN) drops out and the others' weights are rescaled to sum to one. */
+static PetscErrorCode GridDepthAt(BogazGeometry G, PetscReal x, PetscReal y, PetscReal d_wall, PetscReal *depth)
+{
+  PetscReal q[2] = {x, y}, f[2], sum = 0, wsum = 0;
+  PetscInt  i[2];
+
+  PetscFunctionBegin;
+  (void)d_wall;
+  if (G->grid_lonlat) {
+    PetscReal xy[2] = {x, y};
+    PetscCall(BogazGeometryToLonLat(G, 1, xy, q));
+  }
+  for (int k = 0; k < 2; k++) {
+    PetscReal g = (q[k] - G->grid_x0[k]) / G->grid_dx[k];
+    PetscCheck(g >= -1e-9 && g <= G->grid_n[k] - 1 + 1e-9, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+               "bathymetry.json: the point (%.2f, %.2f) m of the mesh lies outside the depth grid (%s %g to %g)", (double)x, (double)y, k ? "y" : "x",
+               (double)G->grid_x0[k], (double)(G->grid_x0[k] + (G->grid_n[k] - 1) * G->grid_dx[k]));
+    i[k] = PetscMin(PetscMax((PetscInt)PetscFloorReal(g), 0), G->grid_n[k] - 2);
+    f[k] = PetscMin(1.0, PetscMax(0.0, g - i[k]));
+  }
+  for (int c = 0; c < 4; c++) {
+    PetscInt  cx = c & 1, cy = c >> 1;
+    PetscReal w = (cx ? f[0] : 1 - f[0]) * (cy ? f[1] : 1 - f[1]), z = G->grid_z[(i[1] + cy) * G->grid_n[0] + i[0] + cx];
+    if (z != z || w == 0) continue;
+    sum += w * z;
+    wsum += w;
+  }
+  PetscCheck(wsum > 0, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+             "bathymetry.json: the depth grid has no value (NaN) around the point (%.2f, %.2f) m of the mesh", (double)x, (double)y);
+  *depth = PetscMax(G->grid_min_depth, sum / wsum);
+  PetscFunctionReturn(0);
+}
+
+static const struct DepthModel DepthModels[] = {
+  {"thalweg-parabolic", ReadThalweg, ThalwegDepthAt},
+  {"xyz-grid", ReadGrid, GridDepthAt},
+};
+
+static PetscErrorCode ReadBathymetry(BogazGeometry G)
+{
+  cJSON      *root, *t;
+  const char *file = "bathymetry.json";
+
+  PetscFunctionBegin;
+  PetscCall(ReadJSON(G->folder, file, &root));
+  t = cJSON_GetObjectItemCaseSensitive(root, "model");
+  for (size_t m = 0; m < sizeof(DepthModels) / sizeof(DepthModels[0]); m++)
+    if (cJSON_IsString(t) && !strcmp(t->valuestring, DepthModels[m].name)) G->depth_model = &DepthModels[m];
+  if (!G->depth_model) {
+    cJSON_Delete(root);
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: 'model' must be \"thalweg-parabolic\" or \"xyz-grid\"", file);
+  }
+  t = cJSON_GetObjectItemCaseSensitive(root, "label");
+  PetscCall(PetscStrncpy(G->depth_label, cJSON_IsString(t) ? t->valuestring : G->depth_model->name, sizeof(G->depth_label)));
+  {
+    PetscErrorCode ierr = G->depth_model->Read(G, root, file);
+    cJSON_Delete(root);
+    PetscCall(ierr);
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazGeometryDepthAt_Private(BogazGeometry G, PetscReal x, PetscReal y, PetscReal d_wall, PetscReal *depth)
+{
+  PetscFunctionBegin;
+  PetscCall(G->depth_model->DepthAt(G, x, y, d_wall, depth));
+  PetscFunctionReturn(0);
+}
+
 /* ------------------------------------------------------------ loading */
 
 static PetscErrorCode ReadStrait(BogazGeometry G)
@@ -457,7 +652,24 @@ static PetscErrorCode ReadStrait(BogazGeometry G)
   PetscCall(PetscStrncpy(G->name, cJSON_IsString(t) ? t->valuestring : "", sizeof(G->name)));
   t = cJSON_GetObjectItemCaseSensitive(root, "crs");
   PetscCheck(cJSON_IsString(t), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "strait.json: 'crs' (the projected CRS, e.g. \"EPSG:32635\") is missing");
+  PetscCheck(strlen(t->valuestring) < sizeof(G->crs), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "strait.json: 'crs' is longer than %d characters",
+             (int)sizeof(G->crs) - 1);
   PetscCall(PetscStrncpy(G->crs, t->valuestring, sizeof(G->crs)));
+  /* what lies beyond each open end: named in the tools' messages and files */
+  for (int e = 0; e < 2; e++) {
+    const char *key = e == 0 ? "north" : "south";
+    t               = cJSON_GetObjectItemCaseSensitive(root, key);
+    PetscCheck(!t || (cJSON_IsString(t) && t->valuestring[0]), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+               "strait.json: '%s' (what lies beyond the open-%s end) must be a non-empty string", key, key);
+    PetscCall(PetscSNPrintf(G->end_name[e], sizeof(G->end_name[e]), "%s", t ? t->valuestring : (e == 0 ? "open-north end" : "open-south end")));
+  }
+  G->latitude = NAN;
+  t           = cJSON_GetObjectItemCaseSensitive(root, "latitude_deg");
+  if (t) {
+    PetscCheck(cJSON_IsNumber(t) && PetscAbsReal(t->valuedouble) <= 90, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+               "strait.json: 'latitude_deg' must be a number in [-90, 90] (the latitude the Coriolis parameter is taken at)");
+    G->latitude = t->valuedouble;
+  }
   cJSON_Delete(root);
   {
     PJ *P = proj_create_crs_to_crs(G->pjctx, "EPSG:4326", G->crs, NULL);
@@ -553,7 +765,7 @@ static PetscErrorCode ReadRoutes(BogazGeometry G)
   PetscInt   k = 0;
 
   PetscFunctionBegin;
-  PetscCall(ReadLines(G, "routes.geojson", "LineString", &n, &lines));
+  PetscCall(ReadLines(G, "routes.geojson", "LineString", PETSC_FALSE, &n, &lines));
   /* roles are in the properties: read them again from the file */
   PetscCall(ReadJSON(G->folder, "routes.geojson", &root));
   PetscCall(FeatureList(root, "routes.geojson", &features));
@@ -627,12 +839,20 @@ PetscErrorCode BogazGeometryLoad(MPI_Comm comm, const char *folder, BogazGeometr
   PetscCall(ReadWater(G));
   PetscCall(ReadRoutes(G));
   PetscCall(BuildWidthTable(G));
-  PetscCall(ReadLines(G, "stations.geojson", "LineString", &G->nstation, &G->station));
+  if (G->latitude != G->latitude) {
+    /* no latitude_deg: the latitude of the centreline's middle */
+    PetscReal p[2], ll[2];
+    CentrelineAt(G, 0.5 * G->cum[G->route[0].n - 1], p);
+    PetscCall(BogazGeometryToLonLat(G, 1, p, ll));
+    PetscCheck(PetscAbsReal(ll[1]) <= 90, comm, PETSC_ERR_LIB, "PROJ cannot project the centreline's middle back to latitude/longitude");
+    G->latitude = ll[1];
+  }
+  PetscCall(ReadLines(G, "stations.geojson", "LineString", PETSC_FALSE, &G->nstation, &G->station));
   for (PetscInt i = 0; i < G->nstation; i++)
     PetscCheck(G->station[i].index == i, comm, PETSC_ERR_FILE_UNEXPECTED,
                "stations.geojson: feature %" PetscInt_FMT " must have index %" PetscInt_FMT " (stations are listed south to north)", i, i);
-  PetscCall(ReadLines(G, "checklines.geojson", "LineString", &G->ncheck, &G->check));
-  PetscCall(ReadLines(G, "manoeuvre_points.geojson", "Point", &G->nmanoeuvre, &G->manoeuvre));
+  PetscCall(ReadLines(G, "checklines.geojson", "LineString", PETSC_FALSE, &G->ncheck, &G->check));
+  PetscCall(ReadLines(G, "manoeuvre_points.geojson", "Point", PETSC_TRUE, &G->nmanoeuvre, &G->manoeuvre));
   PetscCall(ReadRegions(G));
   PetscCheck(G->nregion == G->nstation - 1, comm, PETSC_ERR_FILE_UNEXPECTED,
              "%" PetscInt_FMT " regions between %" PetscInt_FMT " stations: there must be one region fewer than stations", G->nregion, G->nstation);
@@ -669,6 +889,7 @@ PetscErrorCode BogazGeometryDestroy(BogazGeometry *geom)
   PetscCall(PetscFree(G->cum));
   PetscCall(PetscFree(G->width));
   PetscCall(PetscFree(G->thalweg));
+  PetscCall(PetscFree(G->grid_z));
   if (G->pj) proj_destroy(G->pj);
   if (G->pjctx) proj_context_destroy(G->pjctx);
   PetscCall(PetscFree(*geom));
@@ -730,6 +951,28 @@ PetscErrorCode BogazGeometryGetCRS(BogazGeometry G, const char **crs)
 {
   PetscFunctionBegin;
   *crs = G->crs;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazGeometryGetName(BogazGeometry G, const char **name)
+{
+  PetscFunctionBegin;
+  *name = G->name;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazGeometryGetEndNames(BogazGeometry G, const char **north, const char **south)
+{
+  PetscFunctionBegin;
+  if (north) *north = G->end_name[0];
+  if (south) *south = G->end_name[1];
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazGeometryGetLatitude(BogazGeometry G, PetscReal *latitude_deg)
+{
+  PetscFunctionBegin;
+  *latitude_deg = G->latitude;
   PetscFunctionReturn(0);
 }
 

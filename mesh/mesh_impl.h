@@ -19,7 +19,7 @@ struct _p_BogazMesh {
   PetscInt   nregion;
   PetscInt  *tregion; /* nt or NULL */
   char     **rname;   /* nregion names */
-  char       crs[64];
+  char       crs[256];
   char      *provenance;
 };
 

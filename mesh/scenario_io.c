@@ -121,6 +121,12 @@ static PetscErrorCode WriteRun(hid_t g, const BogazScenarioRun *r)
   PetscCall(BogazH5WriteAttrReal(g, "linear_drag_ms", r->linear_drag));
   PetscCall(BogazH5WriteAttrInt(g, "coriolis", r->coriolis ? 1 : 0));
   PetscCall(BogazH5WriteAttrReal(g, "coriolis_f_s", r->coriolis_f));
+  if (r->coriolis)
+    PetscCall(BogazH5WriteAttrReal(g, "coriolis_latitude_deg",
+                                   PetscAsinReal(PetscMax(-1.0, PetscMin(1.0, r->coriolis_f / (2 * BOGAZ_EARTH_ROTATION)))) * 180 / PETSC_PI));
+  if (r->level_datum) PetscCall(BogazH5WriteAttrString(g, "level_datum", r->level_datum));
+  if (r->end_north) PetscCall(BogazH5WriteAttrString(g, "open_north_end", r->end_north));
+  if (r->end_south) PetscCall(BogazH5WriteAttrString(g, "open_south_end", r->end_south));
   PetscCall(BogazH5WriteAttrInt(g, "advection", r->advection ? 1 : 0));
   PetscCall(BogazH5WriteAttrString(g, "water_column", r->water_column));
   PetscCall(BogazH5WriteAttrReal(g, "upper_layer_thickness_m", r->upper_layer_thickness));

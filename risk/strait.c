@@ -327,6 +327,11 @@ PetscErrorCode RiskStraitCreate(MPI_Comm comm, const char geometry[], const char
     PetscInt           nreg;
     const char *const *names;
     PetscCall(BogazGeometryGetRegions(R->geom, &nreg, NULL, &names));
+    /* a region's risk is measured on its checklines: without any it would silently count none */
+    for (PetscInt r = 0; r < R->nregion; r++)
+      PetscCheck(R->ncheck_r[r] > 0, comm, PETSC_ERR_FILE_UNEXPECTED,
+                 "region %" PetscInt_FMT " '%s' of %s has no checklines (checklines.geojson needs at least one line with region %" PetscInt_FMT ")",
+                 r, names[r], geometry, r);
     for (PetscInt r = 0; r < R->nregion; r++) {
       PetscCall(PetscStrncpy(R->region[r].name, names[r], sizeof(R->region[r].name)));
       R->region[r].ncheck = R->ncheck_r[r];

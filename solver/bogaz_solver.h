@@ -32,6 +32,8 @@ typedef struct {
   PetscBool advection;       /* include (u.grad)u */
   char      friction[64];    /* "quadratic", "manning", "linear", "none" */
   char      column[64];      /* "full" (H = h + eta), "still" (H = h), "upper-layer" (H = min(h, h1) + eta) */
+  char      level_datum[16]; /* what SweSolverSetDeltaEta holds at the given level: "south" (the open-south end) or "mean"
+                                (the mean of the two ends) */
 } SweParams;
 
 /* Defaults: see FORMAT.md ("Parameters"). Not collective. */
@@ -63,6 +65,11 @@ PetscErrorCode SweSolverSetFriction(SweSolver s, const char law[], PetscReal coe
 /* Water column ("upper-layer", "full", "still"; errors for another) and the thickness of the moving
    layer (m; PETSC_DEFAULT keeps the one set). */
 PetscErrorCode SweSolverSetColumn(SweSolver s, const char column[], PetscReal upper_thickness);
+/* Coriolis parameter from a latitude (deg): f = 2 Omega sin(latitude), Omega = BOGAZ_EARTH_ROTATION.
+   Errors for a latitude outside [-90, 90]. */
+PetscErrorCode SweSolverSetLatitude(SweSolver s, PetscReal latitude_deg);
+/* Level datum ("south" or "mean"; errors for another): see SweSolverSetDeltaEta. */
+PetscErrorCode SweSolverSetLevelDatum(SweSolver s, const char datum[]);
 /* Options with prefix -swe_ (see -help); also SNES/KSP/PC options without prefix. Collective. */
 PetscErrorCode SweSolverSetFromOptions(SweSolver s);
 /* Degrees of freedom, wall constraints, matrix pattern, SNES. Collective. */
@@ -70,6 +77,10 @@ PetscErrorCode SweSolverSetUp(SweSolver s);
 
 /* Forcing. Elevations (m) at the open ends (Black Sea end = open-north); delta_eta = north - south. */
 PetscErrorCode SweSolverSetOpenElevation(SweSolver s, PetscReal eta_north, PetscReal eta_south);
+/* Elevations for a difference delta_eta = north - south (m) about a level (m) by the level datum:
+   "south" holds the open-south end at level (north = level + delta_eta), "mean" holds the mean of
+   the two ends at it (north = level + delta_eta/2, south = level - delta_eta/2). */
+PetscErrorCode SweSolverSetDeltaEta(SweSolver s, PetscReal delta_eta, PetscReal level);
 /* Wind speed (m/s, 10 m) blowing from the direction from_deg (degrees clockwise from grid north); its
    stress follows the air density and drag coefficient in force at SetUp and after. */
 PetscErrorCode SweSolverSetWind(SweSolver s, PetscReal speed, PetscReal from_deg);
@@ -124,7 +135,7 @@ typedef struct {
   char       name[64];
   PetscInt   n;                           /* rows */
   PetscReal *t, *deta, *wind, *wind_from; /* s, m, m/s, deg */
-  PetscReal  eta_south;                   /* Marmara-end elevation the delta is added to, m */
+  PetscReal  eta_south;                   /* level of the datum (the open-south end, or the mean of the ends), m */
   PetscReal  dt;                          /* time step, s */
   PetscReal  output_every;                /* output interval, s */
 } SweEvent;
@@ -158,6 +169,9 @@ typedef struct _p_SweScenarioWriter *SweScenarioWriter;
 PetscErrorCode SweScenarioWriterCreate(MPI_Comm comm, const char path[], BogazMesh mesh, PetscInt nstation, const BogazLine stations[], PetscInt ncl,
                                        const PetscReal centreline[], SweScenarioWriter *w);
 PetscErrorCode SweScenarioWriterDestroy(SweScenarioWriter *w);
+/* Names of what lies beyond the open-north and open-south ends (BogazGeometryGetEndNames), written
+   with every scenario as open_north_end and open_south_end (copied; NULL: not written). */
+PetscErrorCode SweScenarioWriterSetEndNames(SweScenarioWriter w, const char north[], const char south[]);
 /* Steady scenario name for delta_eta: "deta_+0.350". */
 PetscErrorCode SweScenarioName(PetscReal delta_eta, char name[], size_t len);
 /* Add the solver's current state as a steady scenario (kind "steady"), with wind and solve info. */

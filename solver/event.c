@@ -200,7 +200,7 @@ static PetscErrorCode Forcing(TSCtx *c, PetscReal t)
   if (c->ev) {
     PetscReal d, w, f;
     SweEventEvaluate(c->ev, t, &d, &w, &f);
-    PetscCall(SweSolverSetOpenElevation(c->s, c->ev->eta_south + d, c->ev->eta_south));
+    PetscCall(SweSolverSetDeltaEta(c->s, d, c->ev->eta_south));
     PetscCall(SweSolverSetWind(c->s, w, f));
   }
   PetscFunctionReturn(0);

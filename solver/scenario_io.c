@@ -14,6 +14,7 @@ typedef struct {
 
 struct _p_SweScenarioWriter {
   MPI_Comm            comm;
+  char                end[2][128]; /* what lies beyond the open-north and open-south ends ("" unknown) */
   BogazScenarioWriter file;
   BogazMesh           mesh;
   PetscInt            nv, ne, nst, nreg, ncl;
@@ -107,6 +108,14 @@ static PetscErrorCode LevelFree(Level *l)
 {
   PetscFunctionBegin;
   PetscCall(PetscFree(l->f));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweScenarioWriterSetEndNames(SweScenarioWriter w, const char north[], const char south[])
+{
+  PetscFunctionBegin;
+  PetscCall(PetscStrncpy(w->end[0], north ? north : "", sizeof(w->end[0])));
+  PetscCall(PetscStrncpy(w->end[1], south ? south : "", sizeof(w->end[1])));
   PetscFunctionReturn(0);
 }
 
@@ -210,6 +219,7 @@ static PetscErrorCode RunView(SweSolver s, BogazScenarioRun *r, char solver[], s
   r->coriolis              = p->coriolis;
   r->coriolis_f            = p->coriolis ? p->f : 0;
   r->advection             = p->advection;
+  r->level_datum           = p->level_datum;
   r->water_column          = p->column;
   r->upper_layer_thickness = p->upper_thickness;
   r->h_min                 = p->h_min;
@@ -238,6 +248,8 @@ PetscErrorCode SweScenarioWriterAddSteady(SweScenarioWriter w, SweSolver s, cons
   PetscFunctionBegin;
   PetscCall(Capture(w, s, &w->last));
   PetscCall(RunView(s, &run, solver, sizeof(solver)));
+  run.end_north = w->end[0][0] ? w->end[0] : NULL;
+  run.end_south = w->end[1][0] ? w->end[1] : NULL;
   PetscCall(PetscMemzero(&info, sizeof(info)));
   info.delta_eta         = s->eta_north - s->eta_south;
   info.run               = &run;
@@ -290,6 +302,8 @@ PetscErrorCode SweScenarioWriterEndTransient(SweScenarioWriter w, PetscReal seco
 
   PetscFunctionBegin;
   PetscCall(RunView(w->ts, &run, solver, sizeof(solver)));
+  run.end_north = w->end[0][0] ? w->end[0] : NULL;
+  run.end_south = w->end[1][0] ? w->end[1] : NULL;
   PetscCall(PetscMemzero(&info, sizeof(info)));
   info.delta_eta = w->nlev ? w->lev[0].deta : 0;
   info.event     = w->ev ? w->ev->name : "";

@@ -42,8 +42,10 @@ static PetscErrorCode Usage(FILE *fp)
   PetscCall(SweSweepDestroy(&sw));
   fprintf(fp,
           "Usage: swe-solve [OPTIONS] [PETSc options]\n"
-          "Steady surface currents of a strait as a function of the sea-level difference (Black Sea end minus\n"
-          "Marmara end), or a transient event, written to one HDF5 scenario file (+ XDMF).\n\n"
+          "Steady surface currents of a strait as a function of the sea-level difference (open-north end minus\n"
+          "open-south end: the Black Sea end minus the Marmara end of the Bosphorus), or a transient event,\n"
+          "written to one HDF5 scenario file (+ XDMF). The level held fixed is the open-south end's\n"
+          "(-swe_level_datum mean: the mean of the two ends); Coriolis is taken at the strait's latitude.\n\n"
           "  --delta-eta LIST   delta eta values, m, comma-separated, |value| <= 2\n"
           "                     (default %s)\n"
           "  --wind S@D         wind speed S m/s blowing from D degrees (clockwise from north), e.g. 12@200\n"
@@ -262,7 +264,6 @@ static PetscErrorCode Run(int argc, char **argv)
     PetscCall(SweSolverDestroy(&s));
     PetscFunctionReturn(0);
   }
-  PetscCall(SweSolverSetFromOptions(s));
   geometry  = args.geometry;
   meshfile  = args.meshfile;
   eventfile = args.eventfile;
@@ -271,6 +272,13 @@ static PetscErrorCode Run(int argc, char **argv)
   /* a bad event file is refused before any meshing */
   if (eventfile[0]) PetscCall(SweEventLoad(PETSC_COMM_WORLD, eventfile, &ev));
   PetscCall(BogazGeometryLoad(PETSC_COMM_WORLD, geometry, &geom));
+  {
+    /* Coriolis at the strait's latitude; -swe_coriolis_f and -swe_latitude act after it */
+    PetscReal lat;
+    PetscCall(BogazGeometryGetLatitude(geom, &lat));
+    PetscCall(SweSolverSetLatitude(s, lat));
+  }
+  PetscCall(SweSolverSetFromOptions(s));
   PetscCall(BogazGeometryGetStations(geom, &nst, &stations));
   PetscCall(BogazGeometryGetRoute(geom, "centreline", &cl));
   if (meshfile[0]) {
@@ -301,6 +309,15 @@ static PetscErrorCode Run(int argc, char **argv)
   PetscCall(SweSolverSetUp(s));
   PetscCall(Report(s, mesh, BogazToolWallTime() - t0));
   PetscCall(SweScenarioWriterCreate(PETSC_COMM_WORLD, args.out, mesh, nst, stations, cl->n, cl->xy, &w));
+  {
+    const char      *north, *south;
+    const SweParams *p;
+    PetscCall(SweSolverGetParams(s, &p));
+    PetscCall(BogazGeometryGetEndNames(geom, &north, &south));
+    PetscCall(SweScenarioWriterSetEndNames(w, north, south));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  delta eta = level at the %s end (open-north) - level at the %s end (open-south), %s datum\n", north,
+                          south, p->level_datum));
+  }
   PetscCall(SweSweepSetEvent(sweep, ev));
   PetscCall(SweSweepSetMonitor(sweep, Monitor, NULL));
   PetscCall(SweSweepSolve(sweep, s, w));

@@ -118,7 +118,7 @@ PetscErrorCode SweParamsDefault(SweParams *p)
   p->manning_n       = 0.025;
   p->linear_drag     = 1e-3;
   p->coriolis        = PETSC_TRUE;
-  p->f               = 2 * 7.2921e-5 * PetscSinReal(41.1 * PETSC_PI / 180); /* 41.1 N */
+  p->f               = 2 * BOGAZ_EARTH_ROTATION * PetscSinReal(41.1 * PETSC_PI / 180); /* 41.1 N, unless set from the strait */
   p->upper_thickness = 15;
   p->h_min           = 0.5;
   p->rho_air         = 1.225;
@@ -127,6 +127,7 @@ PetscErrorCode SweParamsDefault(SweParams *p)
   p->advection       = PETSC_TRUE;
   PetscCall(PetscStrncpy(p->friction, "quadratic", sizeof(p->friction)));
   PetscCall(PetscStrncpy(p->column, "upper-layer", sizeof(p->column)));
+  PetscCall(PetscStrncpy(p->level_datum, "south", sizeof(p->level_datum)));
   PetscFunctionReturn(0);
 }
 
@@ -277,6 +278,20 @@ PetscErrorCode SweSolverSetFromOptions(SweSolver s)
   PetscCall(PetscOptionsReal("-swe_linear_drag", "linear drag velocity (m/s)", "SweParams", p->linear_drag, &p->linear_drag, NULL));
   PetscCall(PetscOptionsBool("-swe_coriolis", "include the Coriolis force", "SweParams", p->coriolis, &p->coriolis, NULL));
   PetscCall(PetscOptionsReal("-swe_coriolis_f", "Coriolis parameter (1/s)", "SweParams", p->f, &p->f, NULL));
+  {
+    PetscReal lat = PetscAsinReal(PetscMax(-1.0, PetscMin(1.0, p->f / (2 * BOGAZ_EARTH_ROTATION)))) * 180 / PETSC_PI;
+    PetscBool set;
+    PetscCall(PetscOptionsReal("-swe_latitude", "latitude of the Coriolis parameter f = 2 Omega sin(latitude) (deg)", "SweSolverSetLatitude", lat,
+                               &lat, &set));
+    if (set) PetscCall(SweSolverSetLatitude(s, lat));
+  }
+  {
+    const char *const datums[] = {"south", "mean"};
+    PetscInt          k        = strcmp(p->level_datum, "mean") ? 0 : 1;
+    PetscCall(PetscOptionsEList("-swe_level_datum", "level held by a delta eta: the open-south end (south) or the mean of the two ends (mean)",
+                                "SweSolverSetDeltaEta", datums, 2, datums[k], &k, NULL));
+    PetscCall(PetscStrncpy(p->level_datum, datums[k], sizeof(p->level_datum)));
+  }
   PetscCall(PetscOptionsFList("-swe_column", "water column: full, still, upper-layer", "SweParams", SweColumnList, p->column, p->column,
                               sizeof(p->column), NULL));
   PetscCall(PetscOptionsReal("-swe_upper_thickness", "moving upper-layer thickness (m)", "SweParams", p->upper_thickness, &p->upper_thickness, NULL));
@@ -313,6 +328,32 @@ PetscErrorCode SweSolverSetOpenElevation(SweSolver s, PetscReal eta_north, Petsc
              "open-end elevations must be finite");
   s->eta_north = eta_north;
   s->eta_south = eta_south;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweSolverSetDeltaEta(SweSolver s, PetscReal delta_eta, PetscReal level)
+{
+  PetscFunctionBegin;
+  if (!strcmp(s->par.level_datum, "mean")) PetscCall(SweSolverSetOpenElevation(s, level + 0.5 * delta_eta, level - 0.5 * delta_eta));
+  else PetscCall(SweSolverSetOpenElevation(s, level + delta_eta, level));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweSolverSetLatitude(SweSolver s, PetscReal latitude_deg)
+{
+  PetscFunctionBegin;
+  PetscCheck(!PetscIsInfOrNanReal(latitude_deg) && PetscAbsReal(latitude_deg) <= 90, s->comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "latitude %g deg is outside [-90, 90]", (double)latitude_deg);
+  s->par.f = 2 * BOGAZ_EARTH_ROTATION * PetscSinReal(latitude_deg * PETSC_PI / 180);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweSolverSetLevelDatum(SweSolver s, const char datum[])
+{
+  PetscFunctionBegin;
+  PetscCheck(datum && (!strcmp(datum, "south") || !strcmp(datum, "mean")), s->comm, PETSC_ERR_ARG_UNKNOWN_TYPE,
+             "unknown level datum '%s' (south, mean)", datum ? datum : "(null)");
+  PetscCall(PetscStrncpy(s->par.level_datum, datum, sizeof(s->par.level_datum)));
   PetscFunctionReturn(0);
 }
 

@@ -108,7 +108,7 @@ static PetscErrorCode Continue(SweSolver s, Branch *b, PetscReal *cur, PetscReal
     PetscCall(VecCopy(U, save));
     if (!at_rest && b->have && b->dprev != *cur)
       PetscCall(VecAXPBY(U, -(next - *cur) / (*cur - b->dprev), 1 + (next - *cur) / (*cur - b->dprev), b->prev));
-    PetscCall(SweSolverSetOpenElevation(s, next, 0));
+    PetscCall(SweSolverSetDeltaEta(s, next, 0));
     PetscCall(SweSolverSolveSteady(s, at_rest ? SWE_GUESS_LINEAR : SWE_GUESS_CURRENT, &conv));
     PetscCall(SweSolverGetSolveInfo(s, &its, &fnorm, &f0, NULL));
     *its_total += its;
@@ -238,7 +238,7 @@ static PetscErrorCode SolveEvent(SweSweep sw, SweSolver s, SweScenarioWriter w)
     PetscCall(Continue(s, &b, &cur, d0, PETSC_TRUE, &st.newton_iterations));
     PetscCall(VecDestroy(&b.prev));
   }
-  PetscCall(SweSolverSetOpenElevation(s, ev->eta_south + d0, ev->eta_south));
+  PetscCall(SweSolverSetDeltaEta(s, d0, ev->eta_south));
   {
     PetscBool conv;
     PetscCall(SweSolverSolveSteady(s, SWE_GUESS_CURRENT, &conv));

@@ -1,6 +1,9 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Validate the committed Bosphorus geometry and record files of this folder; exits non-zero on failure."""
+"""Validate a strait folder (geometry, depth model and record files; the Bosphorus's by default);
+exits non-zero on failure. The structural checks are the same for every strait; what is particular to
+one (its named stations, its number of manoeuvre points, its checkline spacing, ...) is read from the
+`validation` object of its strait.json (see data/bosphorus/README.md, "Validation")."""
 
 import argparse
 import json
@@ -13,13 +16,12 @@ import pyproj
 from shapely.geometry import LineString, Point, Polygon, shape
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-TO_UTM = pyproj.Transformer.from_crs("EPSG:4326", "EPSG:32635", always_xy=True)
+TO_UTM = None  # lon/lat -> the folder's projected CRS (strait.json's crs), set by main
 
 MIN_ANGLE_DEG = 45.0
 MIN_EDGE_M = 8.0
 MIN_CLEARANCE_M = 8.0
-STATION_NAMES = ["Ahırkapı", "Üsküdar", "Ortaköy", "Arnavutköy", "Kandilli", "Kanlıca",
-                 "Yeniköy", "Beykoz", "Büyükdere", "Rumeli Kavağı", "Rumeli Feneri"]
+RECORD_FILES = ("casualties.json", "delta-eta-climatology.json", "failures.json")
 KINDS = {"lighthouse", "place", "bridge", "bend"}
 
 results = []
@@ -462,9 +464,64 @@ def check_records(d, region_names):
         loa_edges = load(d, "traffic.json")["loa_m"]["edges"]
     except (OSError, ValueError, KeyError, TypeError):
         loa_edges = None
-    check_casualties(d, region_names)
-    check_delta_eta(d)
-    check_failures(d, loa_edges)
+    # the record files are optional for a strait, unless its validation expectations list them
+    if os.path.exists(os.path.join(d, "casualties.json")):
+        check_casualties(d, region_names)
+    if os.path.exists(os.path.join(d, "delta-eta-climatology.json")):
+        check_delta_eta(d)
+    if os.path.exists(os.path.join(d, "failures.json")):
+        check_failures(d, loa_edges)
+
+
+def left_to_right(coords, cl):
+    """A line across runs from the left of the centreline to its right (looking along chainage),
+    as the risk module reads positions across it (starboard of the northbound lane positive)."""
+    p = xy(coords)
+    s = cl.project(Point(p[0]))
+    t = np.array(cl.interpolate(min(s + 50, cl.length)).coords[0]) - np.array(cl.interpolate(max(s - 50, 0)).coords[0])
+    v = p[-1] - p[0]
+    return t[0] * v[1] - t[1] * v[0] < 0
+
+
+def check_bathymetry(d, b, water, expect):
+    """bathymetry.json: the thalweg-parabolic model or an x y z grid (mesh/geometry.c reads both)."""
+    model = b.get("model")
+    check("bathymetry.json model is thalweg-parabolic or xyz-grid", model in ("thalweg-parabolic", "xyz-grid") and
+          model == expect.get("depth_model", model), str(model))
+    label = b.get("label", "")
+    check("bathymetry.json label and sources", bool(label) and isinstance(b.get("sources"), list) and
+          expect.get("depth_label_contains", "") in label)
+    if model == "thalweg-parabolic":
+        shore = b.get("shore_depth_m", 0)
+        th = b.get("thalweg", [])
+        deeper = expect.get("thalweg_deeper_than_shore", False)
+        ok = b.get("cross_shape") == "parabolic" and len(th) >= 2 and all(a[0] < c[0] for a, c in zip(th, th[1:])) and \
+            shore > 0 and all((r[1] > shore) if deeper else (r[1] >= shore) for r in th)
+        check("bathymetry.json thalweg table" + (" deeper than the shore" if deeper else ""), ok)
+    elif model == "xyz-grid":
+        rows = []
+        with open(os.path.join(d, b.get("file", "")), encoding="utf-8") as f:
+            for line in f:
+                if line.strip() and not line.lstrip().startswith("#"):
+                    rows.append([float(v) for v in line.replace(",", " ").split()[:3]])
+        g = np.array(rows)
+        xs, ys = np.unique(g[:, 0]), np.unique(g[:, 1])
+        regular = len(xs) * len(ys) == len(g) and len(xs) > 1 and len(ys) > 1 and \
+            np.allclose(np.diff(xs), xs[1] - xs[0], rtol=1e-6) and np.allclose(np.diff(ys), ys[1] - ys[0], rtol=1e-6)
+        check("bathymetry.json grid file is a regular x y z grid", regular, f"{len(xs)} x {len(ys)}, {len(g)} points")
+        check("bathymetry.json coordinates, z and min_depth_m", b.get("coordinates") in ("lonlat", "projected") and
+              b.get("z") in ("depth", "elevation") and b.get("min_depth_m", 0) > 0)
+        x0, y0, x1, y1 = water.bounds
+        if b.get("coordinates") == "lonlat":
+            back = pyproj.Transformer.from_crs(TO_UTM.target_crs, "EPSG:4326", always_xy=True)
+            corners = [back.transform(x, y) for x in (x0, x1) for y in (y0, y1)]
+            x0, x1 = min(c[0] for c in corners), max(c[0] for c in corners)
+            y0, y1 = min(c[1] for c in corners), max(c[1] for c in corners)
+        check("bathymetry.json grid covers the water", xs[0] <= x0 and xs[-1] >= x1 and ys[0] <= y0 and ys[-1] >= y1)
+    # the width table, where given, is the script's record of W(s) for readers: bogaz computes its own
+    wd = b.get("width", [])
+    check("bathymetry.json width table (if any) in chainage order, positive",
+          all(a[0] < c[0] for a, c in zip(wd, wd[1:])) and all(r[1] > 0 for r in wd))
 
 
 def main(argv=None):
@@ -473,6 +530,25 @@ def main(argv=None):
     args = ap.parse_args(argv)
     d = args.dir
 
+    # ---------------- strait.json: the CRS, the ends, the expectations of this strait
+    global TO_UTM
+    strait = load(d, "strait.json")
+    TO_UTM = pyproj.Transformer.from_crs("EPSG:4326", strait["crs"], always_xy=True)
+    expect = strait.get("validation", {})
+    check("strait.json names the ends (north, south)",
+          all(isinstance(strait.get(k), str) and strait[k] for k in ("north", "south")))
+    flow = strait.get("mean_surface_flow")
+    check("strait.json mean_surface_flow is north or south", flow in ("north", "south"), str(flow))
+    lat = strait.get("latitude_deg")
+    check("strait.json latitude_deg absent or in [-90, 90]", lat is None or (isinstance(lat, (int, float)) and abs(lat) <= 90))
+    for name in expect.get("record_files", []):
+        check(f"{name} present", os.path.exists(os.path.join(d, name)))
+    if os.path.exists(os.path.join(d, "delta-eta-climatology.json")):
+        # a positive delta eta (open-north end higher) drives the surface water towards the south end
+        mean = load(d, "delta-eta-climatology.json").get("distribution", {}).get("mean")
+        check("mean_surface_flow agrees with the sign of the mean delta eta",
+              isinstance(mean, (int, float)) and (mean > 0) == (flow == "south") and mean != 0, f"mean {mean} m, flow {flow}")
+
     # ---------------- water
     wfc = load(d, "water.geojson")
     feats = wfc["features"]
@@ -480,7 +556,7 @@ def main(argv=None):
     wf = feats[0]
     check("feature 1 is the water polygon", wf["geometry"]["type"] == "Polygon"
           and wf["properties"].get("role") == "water")
-    for key in ("name", "source", "licence", "simplify_tolerance_m", "area_km2", "golden_horn"):
+    for key in ["name", "source", "area_km2"] + expect.get("water_properties", []):
         check(f"water property {key}", key in wf["properties"])
     rings_ll = wf["geometry"]["coordinates"]
     check("rings closed", all(r[0] == r[-1] for r in rings_ll))
@@ -539,26 +615,34 @@ def main(argv=None):
               first.distance(a) < 1.0 and last.distance(b) < 1.0)
         if role != "centreline":
             walls = water.exterior.difference(north.buffer(0.5)).difference(south.buffer(0.5))
-            clear = min(walls.distance(Point(p)) for p in line.coords[1:-1])
-            check(f"{role} clearance to the shore", clear >= 50.0, f"min {clear:.0f} m")
+            # points every 50 m along the lane, its ends (on the open edges) left out: a lane may
+            # have only two vertices
+            pts = [line.interpolate(t).coords[0] for t in np.arange(50.0, line.length - 49.0, 50.0)] + \
+                list(line.coords[1:-1])
+            clear = min(walls.distance(Point(p)) for p in pts) if pts else math.inf
+            check(f"{role} clearance to the shore", pts and clear >= 50.0, f"min {clear:.0f} m")
             side = []
-            for p in line.coords[1:-1]:
+            for p in pts:
                 s = cl.project(Point(p))
                 t = np.array(cl.interpolate(min(s + 50, cl.length)).coords[0]) - \
                     np.array(cl.interpolate(max(s - 50, 0)).coords[0])
                 v = np.array(p) - np.array(cl.interpolate(s).coords[0])
                 side.append(np.sign(t[0] * v[1] - t[1] * v[0]))   # +1 west/left
             want = -1 if role == "northbound" else 1
-            check(f"{role} on the {'east' if want < 0 else 'west'} side of the centreline",
+            check(f"{role} on its starboard side of the centreline "
+                  f"({'right' if want < 0 else 'left'}, looking from open-south to open-north)",
                   all(x == want for x in side))
 
     # ---------------- stations
     sfc = load(d, "stations.geojson")
     st = sfc["features"]
-    check("11 stations", len(st) == 11)
-    check("station indices 0..10 and names",
-          [f["properties"].get("index") for f in st] == list(range(11)) and
-          [f["properties"].get("name") for f in st] == STATION_NAMES)
+    names = expect.get("station_names")
+    nst = len(names) if names else len(st)
+    check(f"{nst} stations", len(st) == nst and nst >= 2)
+    check(f"station indices 0..{nst - 1} and names",
+          [f["properties"].get("index") for f in st] == list(range(nst)) and
+          all(f["properties"].get("name") for f in st) and
+          (names is None or [f["properties"].get("name") for f in st] == names))
     ch = [f["properties"].get("chainage_m") for f in st]
     check("station chainages increase", all(a < b for a, b in zip(ch, ch[1:])))
     swet = []
@@ -571,19 +655,23 @@ def main(argv=None):
             x = w.intersection(cl)
             ok = x.geom_type == "Point" and abs(cl.project(x) - p["chainage_m"]) < 1.0
             check(f"station {p['index']} {p['name']} crosses the centreline once at chainage_m", ok)
+            check(f"station {p['index']} {p['name']} runs from the left of the centreline to its right",
+                  ok and left_to_right(f["geometry"]["coordinates"], cl))
     okx = all(w is not None for w in swet) and not any(
         swet[i].intersects(swet[j]) for i in range(len(swet)) for j in range(i + 1, len(swet)))
     check("stations do not cross each other in the water", okx)
     if swet[0] is not None and swet[-1] is not None:
         d0 = swet[0].distance(south)
         d10 = swet[-1].distance(north)
-        check("stations 0 and 10 inside the open boundaries", 150 < d0 < 600 and 150 < d10 < 600,
-              f"{d0:.0f} m, {d10:.0f} m")
+        lo, hi = expect.get("station_inset_m", [0, math.inf])
+        check(f"stations 0 and {nst - 1} inside the open boundaries ({lo:g}-{hi:g} m)",
+              lo < d0 < hi and lo < d10 < hi, f"{d0:.0f} m, {d10:.0f} m")
 
     # ---------------- regions
     gfc = load(d, "regions.geojson")
     rg = gfc["features"]
-    check("10 regions", len(rg) == 10)
+    nreg = nst - 1
+    check(f"{nreg} regions (one fewer than stations)", len(rg) == nreg)
     ok = True
     polys = []
     for i, f in enumerate(rg):
@@ -613,7 +701,7 @@ def main(argv=None):
             ok_all = False
             continue
         s = p["chainage_m"]
-        ok = isinstance(r, int) and 0 <= r <= 9 and ch[r] < s < ch[r + 1]
+        ok = isinstance(r, int) and 0 <= r < nreg and ch[r] < s < ch[r + 1]
         ok = ok and polys[r].buffer(0.5).covers(w)
         ok = ok and all(x is not None and not x.intersects(w) for x in (swet[r], swet[r + 1]))
         x = w.intersection(cl)
@@ -622,43 +710,42 @@ def main(argv=None):
             check(f"checkline region {r} index {p.get('index')} inside its region at its chainage", False)
         ok_all = ok_all and ok
         cwet.append(w)
-    check("checklines lie in their regions at their chainages", ok_all)
+        ok_all = ok_all and left_to_right(f["geometry"]["coordinates"], cl)
+    check("checklines lie in their regions at their chainages, left to right of the centreline", ok_all)
     crossing = sum(1 for i in range(len(cwet)) for j in range(i + 1, len(cwet))
                    if cwet[i].intersects(cwet[j]))
     check("checklines do not cross each other in the water", crossing == 0, f"{crossing} crossings")
-    ok = True
-    for r in range(10):
+    ok, empty = True, []
+    spacing = expect.get("checkline_spacing_m")
+    for r in range(nreg):
         mine = [f["properties"] for f in cls if f["properties"]["region"] == r]
+        empty += [] if mine else [r]
         ok = ok and [m["index"] for m in mine] == list(range(len(mine)))
         ss = [m["chainage_m"] for m in mine]
-        ok = ok and all(abs(b - a - 250.0) < 0.5 for a, b in zip(ss, ss[1:]))
-    check("checklines every 250 m, indexed 0.. within each region", ok)
+        ok = ok and all(a < b for a, b in zip(ss, ss[1:]))
+        ok = ok and (spacing is None or all(abs(b - a - spacing) < 0.5 for a, b in zip(ss, ss[1:])))
+    check("checklines " + (f"every {spacing:g} m, " if spacing else "in chainage order, ") + "indexed 0.. within each region", ok)
+    check("every region has a checkline", not empty, f"regions without: {empty}" if empty else "")
 
     # ---------------- manoeuvre points, places
     mfc = load(d, "manoeuvre_points.geojson")
     mp = mfc["features"]
-    check("12 manoeuvre points", len(mp) == 12)
+    nmp = expect.get("manoeuvre_points")
+    check(f"{nmp if nmp is not None else len(mp)} manoeuvre points", nmp is None or len(mp) == nmp)
     check("manoeuvre points indexed, named, with turn_deg, in the water",
           all(f["properties"].get("index") == i and f["properties"].get("name") and
               isinstance(f["properties"].get("turn_deg"), (int, float)) and
               water.contains(Point(xy([f["geometry"]["coordinates"]])[0]))
               for i, f in enumerate(mp)))
-    pfc = load(d, "places.geojson")
-    check("places have name and kind",
-          len(pfc["features"]) > 0 and all(f["properties"].get("name") and
-                                           f["properties"].get("kind") in KINDS
-                                           for f in pfc["features"]))
+    if expect.get("places") or os.path.exists(os.path.join(d, "places.geojson")):
+        pfc = load(d, "places.geojson")
+        check("places have name and kind",
+              len(pfc["features"]) > 0 and all(f["properties"].get("name") and
+                                               f["properties"].get("kind") in KINDS
+                                               for f in pfc["features"]))
 
     # ---------------- depth model
-    b = load(d, "bathymetry.json")
-    ok = b.get("model") == "thalweg-parabolic" and b.get("cross_shape") == "parabolic" and \
-        "not surveyed" in b.get("label", "") and isinstance(b.get("sources"), list)
-    th = b.get("thalweg", [])
-    ok = ok and len(th) >= 2 and all(a[0] < c[0] for a, c in zip(th, th[1:])) and \
-        all(r[1] > b.get("shore_depth_m", 0) > 0 for r in th)
-    wd = b.get("width", [])
-    ok = ok and all(a[0] < c[0] for a, c in zip(wd, wd[1:])) and all(r[1] > 0 for r in wd)
-    check("bathymetry.json model, thalweg and width tables", ok)
+    check_bathymetry(d, load(d, "bathymetry.json"), water, expect)
 
     # ---------------- record files
     check_records(d, {f["properties"].get("name") for f in rg})

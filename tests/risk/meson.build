@@ -60,3 +60,13 @@ if get_option('benchmarks')
       suite : 'risk', timeout : 3600)
   endif
 endif
+
+# A strait that is not the Bosphorus, end to end (mesh, currents, risk) on a synthetic folder written
+# into the build directory by tests/straight_strait.py.
+if python3.found()
+  test('general_strait', python3,
+    args : [files('test_general_strait.py'), swe_mesh, swe_solve, traffic_risk,
+            meson.project_source_root() / 'data' / 'bosphorus' / 'check_geometry.py',
+            meson.current_build_dir() / 'general-strait'],
+    suite : ['risk', 'cli', 'data'], timeout : 600)
+endif
