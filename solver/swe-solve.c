@@ -315,8 +315,8 @@ static PetscErrorCode Run(int argc, char **argv)
     PetscCall(SweSolverGetParams(s, &p));
     PetscCall(BogazGeometryGetEndNames(geom, &north, &south));
     PetscCall(SweScenarioWriterSetEndNames(w, north, south));
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  delta eta = level at the %s end (open-north) - level at the %s end (open-south), %s datum\n", north,
-                          south, p->level_datum));
+    PetscCall(
+      PetscPrintf(PETSC_COMM_WORLD, "  open ends: %s end (open-north) minus %s end (open-south), %s level datum\n", north, south, p->level_datum));
   }
   PetscCall(SweSweepSetEvent(sweep, ev));
   PetscCall(SweSweepSetMonitor(sweep, Monitor, NULL));
