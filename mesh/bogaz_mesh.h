@@ -315,22 +315,34 @@ typedef enum {
   BOGAZ_SCENARIO_NTABLE
 } BogazScenarioTable;
 
+/* The discretisation error of a scenario's figures at its mesh's resolution, from a mesh-convergence
+   study (the solver's SweConvergence): attributes flux_rel_error_estimate,
+   peak_speed_rel_error_estimate (NaN: that one not written), mesh_error_study, mesh_error_resolution_m,
+   mesh_error_basis (solver/FORMAT.md, "Mesh error"). */
+typedef struct {
+  const char *study;            /* the study file */
+  PetscReal   resolution;       /* m: the mesh resolution the errors apply to */
+  PetscReal   flux, peak_speed; /* relative errors (1); NaN: not written */
+  const char *basis;            /* how delta eta was matched to the study */
+} BogazScenarioMeshError;
+
 /* The solver's forcing, physics and numerics, written as the attributes of a scenario group. */
 typedef struct {
-  PetscReal   eta_north, eta_south;                     /* prescribed levels at the open ends, m */
-  PetscReal   wind_speed, wind_from;                    /* m/s, deg clockwise from grid north it blows from */
-  PetscReal   g, rho, viscosity;                        /* m/s^2, kg/m^3, m^2/s */
-  const char *friction;                                 /* law */
-  PetscReal   friction_coefficient;                     /* of the active law */
-  PetscReal   drag_coefficient, manning_n, linear_drag; /* 1, s/m^(1/3), m/s */
-  PetscBool   coriolis;
-  PetscReal   coriolis_f; /* 1/s (0 when off) */
-  PetscBool   advection;
-  const char *water_column;
-  PetscReal   upper_layer_thickness, h_min; /* m */
-  PetscReal   rho_air, wind_drag_coefficient;
-  const char *discretisation, *solver_type;
-  PetscInt    unknowns;
+  PetscReal                     eta_north, eta_south;                     /* prescribed levels at the open ends, m */
+  PetscReal                     wind_speed, wind_from;                    /* m/s, deg clockwise from grid north it blows from */
+  PetscReal                     g, rho, viscosity;                        /* m/s^2, kg/m^3, m^2/s */
+  const char                   *friction;                                 /* law */
+  PetscReal                     friction_coefficient;                     /* of the active law */
+  PetscReal                     drag_coefficient, manning_n, linear_drag; /* 1, s/m^(1/3), m/s */
+  PetscBool                     coriolis;
+  PetscReal                     coriolis_f; /* 1/s (0 when off) */
+  PetscBool                     advection;
+  const char                   *water_column;
+  PetscReal                     upper_layer_thickness, h_min; /* m */
+  PetscReal                     rho_air, wind_drag_coefficient;
+  const char                   *discretisation, *solver_type;
+  PetscInt                      unknowns;
+  const BogazScenarioMeshError *mesh_error; /* NULL: not written */
 } BogazScenarioRun;
 
 /* What a scenario group records besides its fields. */

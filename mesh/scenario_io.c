@@ -130,6 +130,14 @@ static PetscErrorCode WriteRun(hid_t g, const BogazScenarioRun *r)
   PetscCall(BogazH5WriteAttrString(g, "discretisation", r->discretisation));
   PetscCall(BogazH5WriteAttrString(g, "solver_type", r->solver_type));
   PetscCall(BogazH5WriteAttrInt(g, "unknowns", r->unknowns));
+  if (r->mesh_error) {
+    const BogazScenarioMeshError *e = r->mesh_error;
+    PetscCall(BogazH5WriteAttrString(g, "mesh_error_study", e->study));
+    PetscCall(BogazH5WriteAttrReal(g, "mesh_error_resolution_m", e->resolution));
+    PetscCall(BogazH5WriteAttrString(g, "mesh_error_basis", e->basis));
+    if (e->flux == e->flux) PetscCall(BogazH5WriteAttrReal(g, "flux_rel_error_estimate", e->flux));
+    if (e->peak_speed == e->peak_speed) PetscCall(BogazH5WriteAttrReal(g, "peak_speed_rel_error_estimate", e->peak_speed));
+  }
   PetscFunctionReturn(0);
 }
 

@@ -151,6 +151,7 @@ PetscErrorCode SweSolverMarchToSteady(SweSolver s, PetscReal dt, PetscReal tmax,
 /* Scenario files (format "bogaz-scenario" v1 of the mesh module, see solver/FORMAT.md)      */
 /* ------------------------------------------------------------------------------------- */
 typedef struct _p_SweScenarioWriter *SweScenarioWriter;
+typedef struct _p_SweConvergence    *SweConvergence;
 /* Writer of one scenario file: every added scenario is committed atomically (the whole file is
    rewritten to a temporary and renamed), so an interrupted run keeps the completed scenarios and a
    run that completes none leaves an existing file untouched. stations: lines across the strait for
@@ -169,6 +170,40 @@ PetscErrorCode SweScenarioWriterEndTransient(SweScenarioWriter w, PetscReal seco
 /* Station fluxes and region figures of the last added scenario or time level (borrowed). */
 PetscErrorCode SweScenarioWriterGetLast(SweScenarioWriter w, PetscInt *nstation, const PetscReal **flux, PetscInt *nregion, const PetscReal **peak,
                                         const PetscReal **mean, const PetscReal **share);
+
+/* The mesh error of the scenarios: with a study set (below), every steady scenario carries the
+   study's relative errors at resolution (m) for its delta eta (FORMAT.md, "Mesh error"); nothing is
+   written where the study has no error model or resolution lies outside its levels. The study is
+   kept (borrowed): it must outlive the writer. NULL: none. Not collective. */
+PetscErrorCode SweScenarioWriterSetConvergence(SweScenarioWriter w, SweConvergence c, PetscReal resolution);
+
+/* ------------------------------------------------------------------------------------- */
+/* Mesh-convergence study of a strait: mesh-convergence.json in its geometry folder,      */
+/* written by examples/mesh_convergence.py (format below; members in solver/FORMAT.md)    */
+/* ------------------------------------------------------------------------------------- */
+#define SWE_CONVERGENCE_FILE           "mesh-convergence.json"
+#define SWE_CONVERGENCE_FORMAT         "bogaz-mesh-convergence"
+#define SWE_CONVERGENCE_FORMAT_VERSION 1
+#define SWE_CONVERGENCE_MAX_DELTA_ETA  64
+/* A resolution within this relative distance of the studied range counts as inside it (and the
+   model is evaluated at the range's end): provenances print resolutions with one decimal, so a
+   14.14 m level's mesh says 14.1 m. */
+#define SWE_CONVERGENCE_RANGE_TOLERANCE 5e-3
+/* The quantities with an error estimate in the scenario files: "flux" (the station flux), "peak_speed". */
+typedef enum { SWE_CONVERGENCE_FLUX, SWE_CONVERGENCE_PEAK_SPEED, SWE_CONVERGENCE_NQUANTITY } SweConvergenceQuantity;
+/* Read a study strictly: a missing member, one of the wrong type or out of range is an error naming
+   the member (e.g. "delta_eta[1].quantities[0].p"). Not collective (every rank may read). */
+PetscErrorCode SweConvergenceLoad(MPI_Comm comm, const char path[], SweConvergence *c);
+PetscErrorCode SweConvergenceDestroy(SweConvergence *c);
+/* The finest and coarsest studied resolutions, m; the file read (borrowed). */
+PetscErrorCode SweConvergenceGetRange(SweConvergence c, PetscReal *hmin, PetscReal *hmax);
+PetscErrorCode SweConvergenceGetPath(SweConvergence c, const char **path);
+/* Relative error |C| h^p / |limit| of quantity q at resolution h (m) for delta_eta (m): the studied
+   delta eta's model (*studied true), or for another delta eta the largest over the studied ones.
+   NaN when h is outside the studied levels (SWE_CONVERGENCE_RANGE_TOLERANCE) or a model needed is
+   missing (an oscillatory quantity). Not collective. */
+PetscErrorCode SweConvergenceEstimate(SweConvergence c, SweConvergenceQuantity q, PetscReal delta_eta, PetscReal h, PetscReal *rel_error,
+                                      PetscBool *studied);
 
 /* ------------------------------------------------------------------------------------- */
 /* Runs of scenarios into a scenario file: a sweep of steady states over delta eta by      */

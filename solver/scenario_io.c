@@ -29,6 +29,9 @@ struct _p_SweScenarioWriter {
   PetscInt        nlev, levcap;
   SweSolver       ts;
   const SweEvent *ev;
+  /* mesh error of the steady scenarios (borrowed study; NULL: none) */
+  SweConvergence conv;
+  PetscReal      resolution;
 };
 
 /* ------------------------------------------------------------ writer */
@@ -228,16 +231,49 @@ static PetscErrorCode RunView(SweSolver s, BogazScenarioRun *r, char solver[], s
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode SweScenarioWriterSetConvergence(SweScenarioWriter w, SweConvergence c, PetscReal resolution)
+{
+  PetscFunctionBegin;
+  PetscCheck(!c || resolution > 0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "resolution %g m of the mesh error must be positive",
+             (double)resolution);
+  w->conv       = c;
+  w->resolution = resolution;
+  PetscFunctionReturn(0);
+}
+
+/* The study's errors at the writer's resolution for delta_eta: *have false when it gives neither. */
+static PetscErrorCode MeshError(SweScenarioWriter w, PetscReal delta_eta, BogazScenarioMeshError *e, char basis[], size_t len, PetscBool *have)
+{
+  PetscBool studied = PETSC_FALSE;
+
+  PetscFunctionBegin;
+  *have = PETSC_FALSE;
+  if (!w->conv) PetscFunctionReturn(0);
+  PetscCall(SweConvergenceGetPath(w->conv, &e->study));
+  e->resolution = w->resolution;
+  PetscCall(SweConvergenceEstimate(w->conv, SWE_CONVERGENCE_FLUX, delta_eta, w->resolution, &e->flux, &studied));
+  PetscCall(SweConvergenceEstimate(w->conv, SWE_CONVERGENCE_PEAK_SPEED, delta_eta, w->resolution, &e->peak_speed, NULL));
+  if (studied) PetscCall(PetscSNPrintf(basis, len, "the study's delta eta %+.3f m", (double)delta_eta));
+  else PetscCall(PetscSNPrintf(basis, len, "the largest over the study's delta eta (%+.3f m not studied)", (double)delta_eta));
+  e->basis = basis;
+  *have    = (PetscBool)(e->flux == e->flux || e->peak_speed == e->peak_speed);
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode SweScenarioWriterAddSteady(SweScenarioWriter w, SweSolver s, const char name[], PetscReal seconds)
 {
-  BogazScenarioRun   run;
-  BogazScenarioInfo  info;
-  BogazScenarioLevel lev;
-  char               solver[256];
+  BogazScenarioRun       run;
+  BogazScenarioInfo      info;
+  BogazScenarioLevel     lev;
+  BogazScenarioMeshError err;
+  PetscBool              have;
+  char                   solver[256], basis[128];
 
   PetscFunctionBegin;
   PetscCall(Capture(w, s, &w->last));
   PetscCall(RunView(s, &run, solver, sizeof(solver)));
+  PetscCall(MeshError(w, s->eta_north - s->eta_south, &err, basis, sizeof(basis), &have));
+  if (have) run.mesh_error = &err;
   PetscCall(PetscMemzero(&info, sizeof(info)));
   info.delta_eta         = s->eta_north - s->eta_south;
   info.run               = &run;

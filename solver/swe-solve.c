@@ -133,6 +133,73 @@ static PetscErrorCode CheckResolution(BogazGeometry geom, PetscReal res, PetscRe
   PetscFunctionReturn(0);
 }
 
+/* The resolution of a mesh read from a file, as the mesh-convergence study knows it: the one its
+   provenance records when swe-solve or swe-mesh made it the way the study's meshes are made (max size
+   4 x resolution, the default minimum angle, no Lloyd smoothing); 0, with why, otherwise. */
+static PetscErrorCode MeshFileResolution(BogazMesh mesh, PetscReal *h, char why[], size_t len)
+{
+  const char     *prov, *r;
+  BogazMeshParams def;
+  double          res = 0, maxsize = 0, angle = 0;
+  int             lloyd = -1;
+
+  PetscFunctionBegin;
+  *h = 0;
+  PetscCall(BogazMeshGetInfo(mesh, NULL, &prov));
+  PetscCall(BogazMeshParamsDefault(&def));
+  r = prov ? strstr(prov, ", resolution ") : NULL;
+  if (prov && !strncmp(prov, "swe-solve: geometry ", 20) && r && sscanf(r, ", resolution %lf m", &res) == 1 && res > 0) {
+    *h = res;
+  } else if (prov && !strncmp(prov, "swe-mesh: geometry ", 19) && r &&
+             sscanf(r, ", resolution %lf m, max size %lf m, min angle %lf deg, Lloyd %d", &res, &maxsize, &angle, &lloyd) == 4) {
+    if (PetscAbsReal(maxsize - 4 * res) > 0.05 + 1e-9 * maxsize || PetscAbsReal(angle - def.min_angle_deg) > 0.005 || lloyd != 0)
+      PetscCall(PetscSNPrintf(why, len,
+                              "it was meshed with max size %g m, min angle %g deg, Lloyd %d, not as the study's meshes (4 x resolution, %g deg, 0)",
+                              maxsize, angle, lloyd, (double)def.min_angle_deg));
+    else *h = res;
+  } else PetscCall(PetscSNPrintf(why, len, "its provenance ('%s') gives no resolution of swe-solve or swe-mesh", prov ? prov : ""));
+  PetscFunctionReturn(0);
+}
+
+/* The geometry folder's mesh-convergence study, read strictly if it has one (NULL if not). */
+static PetscErrorCode LoadMeshErrorStudy(const char geometry[], SweConvergence *conv)
+{
+  char      path[PETSC_MAX_PATH_LEN];
+  PetscBool exists;
+
+  PetscFunctionBegin;
+  *conv = NULL;
+  PetscCall(PetscSNPrintf(path, sizeof(path), "%s/%s", geometry, SWE_CONVERGENCE_FILE));
+  PetscCall(PetscTestFile(path, 'r', &exists));
+  if (exists) PetscCall(SweConvergenceLoad(PETSC_COMM_WORLD, path, conv));
+  PetscFunctionReturn(0);
+}
+
+/* The study (if any) set on the writer for a mesh of resolution h (0: unknown, why says why); the
+   log says what the scenarios will carry. */
+static PetscErrorCode SetUpMeshError(SweConvergence conv, PetscReal h, const char why[], PetscBool event, SweScenarioWriter w)
+{
+  const char *path;
+  PetscReal   hmin, hmax;
+
+  PetscFunctionBegin;
+  if (!conv) PetscFunctionReturn(0);
+  PetscCall(SweConvergenceGetPath(conv, &path));
+  PetscCall(SweConvergenceGetRange(conv, &hmin, &hmax));
+  if (event) {
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  mesh error: %s covers steady scenarios; the event carries no error estimate\n", path));
+  } else if (!(h > 0)) {
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  mesh error: none written: the mesh's resolution is not known (%s)\n", why));
+  } else if (h < hmin * (1 - SWE_CONVERGENCE_RANGE_TOLERANCE) || h > hmax * (1 + SWE_CONVERGENCE_RANGE_TOLERANCE)) {
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  mesh error: none written: resolution %.1f m is outside the %.1f-%.1f m levels of %s\n", (double)h,
+                          (double)hmin, (double)hmax, path));
+  } else {
+    PetscCall(SweScenarioWriterSetConvergence(w, conv, h));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  mesh error: the scenarios carry the relative errors at %.1f m of %s\n", (double)h, path));
+  }
+  PetscFunctionReturn(0);
+}
+
 typedef struct {
   char      geometry[PETSC_MAX_PATH_LEN], out[PETSC_MAX_PATH_LEN], meshfile[PETSC_MAX_PATH_LEN], eventfile[PETSC_MAX_PATH_LEN];
   PetscReal res;
@@ -249,6 +316,9 @@ static PetscErrorCode Run(int argc, char **argv)
   SweSweep          sweep;
   SweScenarioWriter w;
   SweEvent         *ev = NULL;
+  SweConvergence    conv;
+  PetscReal         mesh_res = 0;
+  char              why[512] = "";
   const BogazLine  *stations, *cl;
   double            t0 = BogazToolWallTime();
 
@@ -271,6 +341,7 @@ static PetscErrorCode Run(int argc, char **argv)
   /* a bad event file is refused before any meshing */
   if (eventfile[0]) PetscCall(SweEventLoad(PETSC_COMM_WORLD, eventfile, &ev));
   PetscCall(BogazGeometryLoad(PETSC_COMM_WORLD, geometry, &geom));
+  PetscCall(LoadMeshErrorStudy(geometry, &conv)); /* a bad study is refused before any meshing too */
   PetscCall(BogazGeometryGetStations(geom, &nst, &stations));
   PetscCall(BogazGeometryGetRoute(geom, "centreline", &cl));
   if (meshfile[0]) {
@@ -278,11 +349,13 @@ static PetscErrorCode Run(int argc, char **argv)
     PetscCall(BogazMeshLoad(PETSC_COMM_WORLD, meshfile, &mesh));
     PetscCall(BogazMeshGetDepth(mesh, &depth));
     PetscCheck(depth, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "mesh file %s has no /mesh/depth", meshfile);
+    PetscCall(MeshFileResolution(mesh, &mesh_res, why, sizeof(why)));
   } else {
     char prov[512];
     PetscCall(CheckResolution(geom, res, ev ? (PetscReal)SweEventOutputCount(ev) : 0));
     PetscCall(PetscSNPrintf(prov, sizeof(prov), "swe-solve: geometry %s, resolution %g m", geometry, (double)res));
     PetscCall(BogazMeshCreateFromGeometry(PETSC_COMM_WORLD, geom, res, 4 * res, PETSC_DEFAULT, 0, PETSC_DEFAULT, prov, &mesh));
+    mesh_res = res;
   }
 
   {
@@ -301,11 +374,13 @@ static PetscErrorCode Run(int argc, char **argv)
   PetscCall(SweSolverSetUp(s));
   PetscCall(Report(s, mesh, BogazToolWallTime() - t0));
   PetscCall(SweScenarioWriterCreate(PETSC_COMM_WORLD, args.out, mesh, nst, stations, cl->n, cl->xy, &w));
+  PetscCall(SetUpMeshError(conv, mesh_res, why, ev ? PETSC_TRUE : PETSC_FALSE, w));
   PetscCall(SweSweepSetEvent(sweep, ev));
   PetscCall(SweSweepSetMonitor(sweep, Monitor, NULL));
   PetscCall(SweSweepSolve(sweep, s, w));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "wrote %s (%.1f s)\n", args.out, BogazToolWallTime() - t0));
   PetscCall(SweScenarioWriterDestroy(&w));
+  PetscCall(SweConvergenceDestroy(&conv));
   PetscCall(SweSweepDestroy(&sweep));
   PetscCall(SweEventDestroy(&ev));
   PetscCall(SweSolverDestroy(&s));

@@ -30,6 +30,12 @@ if python3.found()
 endif
 
 if python3.found()
+  # the mesh-convergence study's errors in the scenario files (a copy of the Bosphorus folder with a study of its own)
+  test('test_mesh_error', python3, args : [files('test_mesh_error.py'), swe_solve, join_paths(meson.project_source_root(), 'data', 'bosphorus')],
+       suite : ['solver', 'cli'], timeout : 600)
+endif
+
+if python3.found()
   test('test_rerun', python3, args : [files('test_rerun.py'), swe_solve], suite : ['solver', 'cli'], timeout : 300)
 endif
 

@@ -1,0 +1,248 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* A strait's mesh-convergence study (mesh-convergence.json of examples/mesh_convergence.py), read strictly: its error models C h^p give
+   the discretisation error of a scenario at its mesh's resolution. */
+#include "bogaz_solver.h"
+
+#include <cjson/cJSON.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+/* one quantity's error model f(h) = limit + C h^p at one delta eta; have = 0 when the study found none */
+typedef struct {
+  PetscBool have;
+  PetscReal limit, C, p;
+} Model;
+
+struct _p_SweConvergence {
+  MPI_Comm  comm;
+  char      path[PETSC_MAX_PATH_LEN];
+  PetscReal hmin, hmax; /* the studied resolutions, m */
+  PetscInt  ndeta;
+  PetscReal deta[SWE_CONVERGENCE_MAX_DELTA_ETA];
+  Model     model[SWE_CONVERGENCE_MAX_DELTA_ETA][SWE_CONVERGENCE_NQUANTITY];
+};
+
+/* the quantities' names in the study file, in SweConvergenceQuantity order */
+static const char *const QuantityNames[SWE_CONVERGENCE_NQUANTITY] = {"flux", "peak_speed"};
+
+static PetscErrorCode ReadText(const char path[], char **text)
+{
+  FILE  *fp = fopen(path, "rb");
+  long   n;
+  size_t got;
+
+  PetscFunctionBegin;
+  PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot open %s", path);
+  if (fseek(fp, 0, SEEK_END) || (n = ftell(fp)) < 0 || fseek(fp, 0, SEEK_SET)) {
+    fclose(fp);
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_READ, "cannot read %s", path);
+  }
+  if (n <= 0 || n >= (1L << 28)) {
+    fclose(fp);
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s is empty or too large (%ld bytes)", path, n);
+  }
+  PetscCall(PetscMalloc1(n + 1, text));
+  got = fread(*text, 1, (size_t)n, fp);
+  fclose(fp);
+  if (got != (size_t)n) {
+    PetscCall(PetscFree(*text));
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_READ, "cannot read %s", path);
+  }
+  (*text)[n] = 0;
+  PetscFunctionReturn(0);
+}
+
+/* member key of object obj, which must be a finite number; where names obj in the message */
+static PetscErrorCode GetNumber(const char path[], const char where[], const cJSON *obj, const char key[], PetscReal *v)
+{
+  const cJSON *m = cJSON_GetObjectItemCaseSensitive(obj, key);
+
+  PetscFunctionBegin;
+  PetscCheck(m, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: member %s%s is missing", path, where, key);
+  PetscCheck(cJSON_IsNumber(m) && isfinite(m->valuedouble), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: member %s%s is not a finite number",
+             path, where, key);
+  *v = m->valuedouble;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode GetMember(const char path[], const char where[], const cJSON *obj, const char key[], PetscBool array, const cJSON **m)
+{
+  PetscFunctionBegin;
+  *m = cJSON_GetObjectItemCaseSensitive(obj, key);
+  PetscCheck(*m, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: member %s%s is missing", path, where, key);
+  PetscCheck(array ? cJSON_IsArray(*m) : cJSON_IsString(*m), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: member %s%s is not %s", path, where,
+             key, array ? "an array" : "a string");
+  PetscFunctionReturn(0);
+}
+
+/* One quantity of delta_eta[k]: its status and, for a "monotone" one, limit, C and p. */
+static PetscErrorCode ReadModel(const char path[], const char where[], const cJSON *q, PetscReal hmin, PetscReal hmax, Model *m)
+{
+  const cJSON *status;
+
+  PetscFunctionBegin;
+  PetscCall(GetMember(path, where, q, "status", PETSC_FALSE, &status));
+  m->have = PETSC_FALSE;
+  if (!strcmp(status->valuestring, "monotone")) {
+    PetscCall(GetNumber(path, where, q, "limit", &m->limit));
+    PetscCall(GetNumber(path, where, q, "C", &m->C));
+    PetscCall(GetNumber(path, where, q, "p", &m->p));
+    PetscCheck(m->limit != 0, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: member %slimit is 0: no relative error can be given", path, where);
+    PetscCheck(m->p > 0 && m->p <= 20, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: member %sp = %g is not an order in (0, 20]", path, where,
+               (double)m->p);
+    /* the model must be a number at every studied resolution */
+    PetscCheck(isfinite(m->C * PetscPowReal(hmax, m->p)) && isfinite(m->C * PetscPowReal(hmin, m->p)), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+               "%s: member %sC = %g overflows at the studied resolutions", path, where, (double)m->C);
+    m->have = PETSC_TRUE;
+  } else {
+    PetscCheck(!strcmp(status->valuestring, "oscillatory") || !strcmp(status->valuestring, "order-not-credible") ||
+                 !strcmp(status->valuestring, "converged"),
+               PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: member %sstatus '%s' is none of monotone, oscillatory, order-not-credible, converged",
+               path, where, status->valuestring);
+    /* a converged quantity has no model but no error either: zero at every studied resolution */
+    if (!strcmp(status->valuestring, "converged")) {
+      m->have  = PETSC_TRUE;
+      m->limit = 1, m->C = 0, m->p = 1;
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+/* The members the solver uses, checked as they are read; errors name the member. */
+static PetscErrorCode Parse(const char path[], const cJSON *root, SweConvergence c)
+{
+  const cJSON *m, *levels, *deta;
+  PetscReal    version;
+
+  PetscFunctionBegin;
+  PetscCheck(cJSON_IsObject(root), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: not a JSON object", path);
+  PetscCall(GetMember(path, "", root, "format", PETSC_FALSE, &m));
+  PetscCheck(!strcmp(m->valuestring, SWE_CONVERGENCE_FORMAT), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: member format is '%s', not '%s'", path,
+             m->valuestring, SWE_CONVERGENCE_FORMAT);
+  PetscCall(GetNumber(path, "", root, "format_version", &version));
+  PetscCheck(version == SWE_CONVERGENCE_FORMAT_VERSION, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+             "%s: member format_version is %g; this build reads version %d", path, (double)version, SWE_CONVERGENCE_FORMAT_VERSION);
+  PetscCall(GetMember(path, "", root, "levels", PETSC_TRUE, &levels));
+  PetscCheck(cJSON_GetArraySize(levels) >= 3, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+             "%s: member levels has %d entries; a study needs at least 3", path, cJSON_GetArraySize(levels));
+  c->hmin = PETSC_MAX_REAL;
+  c->hmax = 0;
+  for (int k = 0; k < cJSON_GetArraySize(levels); k++) {
+    const cJSON *l = cJSON_GetArrayItem(levels, k);
+    char         where[64];
+    PetscReal    h;
+    PetscCall(PetscSNPrintf(where, sizeof(where), "levels[%d].", k));
+    PetscCheck(cJSON_IsObject(l), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: member levels[%d] is not an object", path, k);
+    PetscCall(GetNumber(path, where, l, "resolution_m", &h));
+    PetscCheck(h > 0, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: member %sresolution_m = %g is not positive", path, where, (double)h);
+    c->hmin = PetscMin(c->hmin, h);
+    c->hmax = PetscMax(c->hmax, h);
+  }
+  PetscCall(GetMember(path, "", root, "delta_eta", PETSC_TRUE, &deta));
+  c->ndeta = cJSON_GetArraySize(deta);
+  PetscCheck(c->ndeta >= 1 && c->ndeta <= SWE_CONVERGENCE_MAX_DELTA_ETA, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+             "%s: member delta_eta has %" PetscInt_FMT " entries (1 to %d)", path, c->ndeta, SWE_CONVERGENCE_MAX_DELTA_ETA);
+  for (PetscInt k = 0; k < c->ndeta; k++) {
+    const cJSON *e = cJSON_GetArrayItem(deta, (int)k), *qs;
+    char         where[96];
+    PetscCall(PetscSNPrintf(where, sizeof(where), "delta_eta[%" PetscInt_FMT "].", k));
+    PetscCheck(cJSON_IsObject(e), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: member delta_eta[%" PetscInt_FMT "] is not an object", path, k);
+    PetscCall(GetNumber(path, where, e, "delta_eta_m", &c->deta[k]));
+    for (PetscInt i = 0; i < k; i++)
+      PetscCheck(PetscAbsReal(c->deta[i] - c->deta[k]) >= 1e-6, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+                 "%s: member %sdelta_eta_m = %g repeats delta_eta[%" PetscInt_FMT "]", path, where, (double)c->deta[k], i);
+    PetscCall(GetMember(path, where, e, "quantities", PETSC_TRUE, &qs));
+    for (PetscInt j = 0; j < SWE_CONVERGENCE_NQUANTITY; j++) {
+      const cJSON *q     = NULL;
+      int          found = -1;
+      char         wq[160];
+      for (int i = 0; i < cJSON_GetArraySize(qs); i++) {
+        const cJSON *name = cJSON_GetObjectItemCaseSensitive(cJSON_GetArrayItem(qs, i), "name");
+        if (cJSON_IsString(name) && !strcmp(name->valuestring, QuantityNames[j])) q = cJSON_GetArrayItem(qs, i), found = i;
+      }
+      PetscCheck(q, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: member %squantities has no quantity named '%s'", path, where, QuantityNames[j]);
+      PetscCall(PetscSNPrintf(wq, sizeof(wq), "%squantities[%d].", where, found));
+      PetscCall(ReadModel(path, wq, q, c->hmin, c->hmax, &c->model[k][j]));
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweConvergenceLoad(MPI_Comm comm, const char path[], SweConvergence *conv)
+{
+  SweConvergence c;
+  char          *text;
+  cJSON         *root;
+  PetscErrorCode ierr;
+
+  PetscFunctionBegin;
+  *conv = NULL;
+  PetscCall(ReadText(path, &text));
+  root = cJSON_Parse(text);
+  PetscCall(PetscFree(text));
+  PetscCheck(root, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s is not valid JSON", path);
+  PetscCall(PetscNew(&c));
+  c->comm = comm;
+  PetscCall(PetscStrncpy(c->path, path, sizeof(c->path)));
+  ierr = Parse(path, root, c);
+  cJSON_Delete(root);
+  if (ierr) PetscCall(PetscFree(c));
+  PetscCall(ierr);
+  *conv = c;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweConvergenceDestroy(SweConvergence *c)
+{
+  PetscFunctionBegin;
+  if (!c || !*c) PetscFunctionReturn(0);
+  PetscCall(PetscFree(*c));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweConvergenceGetRange(SweConvergence c, PetscReal *hmin, PetscReal *hmax)
+{
+  PetscFunctionBegin;
+  if (hmin) *hmin = c->hmin;
+  if (hmax) *hmax = c->hmax;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweConvergenceGetPath(SweConvergence c, const char **path)
+{
+  PetscFunctionBegin;
+  *path = c->path;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweConvergenceEstimate(SweConvergence c, SweConvergenceQuantity q, PetscReal delta_eta, PetscReal h, PetscReal *rel_error,
+                                      PetscBool *studied)
+{
+  PetscInt k = -1;
+
+  PetscFunctionBegin;
+  PetscCheck(q >= 0 && q < SWE_CONVERGENCE_NQUANTITY, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "quantity %d is not a SweConvergenceQuantity",
+             (int)q);
+  *rel_error = NAN;
+  if (studied) *studied = PETSC_FALSE;
+  if (!(h >= c->hmin * (1 - SWE_CONVERGENCE_RANGE_TOLERANCE) && h <= c->hmax * (1 + SWE_CONVERGENCE_RANGE_TOLERANCE))) PetscFunctionReturn(0);
+  h = PetscMin(PetscMax(h, c->hmin), c->hmax);
+  for (PetscInt i = 0; i < c->ndeta; i++)
+    if (PetscAbsReal(c->deta[i] - delta_eta) < 1e-6) k = i;
+  if (k >= 0) {
+    const Model *m = &c->model[k][q];
+    if (m->have) *rel_error = PetscAbsReal(m->C) * PetscPowReal(h, m->p) / PetscAbsReal(m->limit);
+    if (studied) *studied = PETSC_TRUE;
+  } else {
+    /* a delta eta the study did not solve: the largest of the studied ones, unknown if one has no model */
+    PetscReal e = 0;
+    for (PetscInt i = 0; i < c->ndeta; i++) {
+      const Model *m = &c->model[i][q];
+      if (!m->have) PetscFunctionReturn(0);
+      e = PetscMax(e, PetscAbsReal(m->C) * PetscPowReal(h, m->p) / PetscAbsReal(m->limit));
+    }
+    *rel_error = e;
+  }
+  PetscFunctionReturn(0);
+}
