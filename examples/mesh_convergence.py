@@ -17,7 +17,8 @@ h1 < h2 = r h1 < h3 = r^2 h1 with values f1, f2, f3:
   observed order p = ln(e32 / e21) / ln r;
   Richardson limit f_inf = f1 + (f1 - f2) / (r^p - 1); error model f(h) = f_inf + C h^p, C = (f1 - f_inf) / h1^p;
   GCI_fine = Fs |e21 / f1| / (r^p - 1) with Fs = 1.25, reported where the order is credible
-  (ORDER_RANGE below). An oscillatory quantity or one with an order outside that range gets no model:
+  (ORDER_RANGE below). An oscillatory quantity, a not-converging one (p < 0: the changes grow with
+  refinement) or one with an order outside that range gets no model:
   its error at the default is bounded by the spread of the three finest levels instead (reported as
   such). A quantity whose three finest levels agree within CONVERGED_REL is converged (p undefined,
   error below that).
@@ -46,8 +47,9 @@ import bogaz_files as bf  # noqa: E402
 TOOL = "mesh_convergence"
 FORMAT, VERSION = "bogaz-mesh-convergence", 1
 SAFETY_FACTOR = 1.25          # Roache's Fs for a three-grid study
-ORDER_RANGE = (0.5, 4.0)      # credible observed orders: P2 velocity is at most third order, and below 0.5 the limit is no estimate
+ORDER_RANGE = (0.3, 4.0)      # credible observed orders: P2 velocity is at most third order; below 0.3, r^p - 1 < 0.11 multiplies the last change by more than 9
 CONVERGED_REL = 1e-5          # three finest levels within this (relative): converged, no order to observe
+TARGET_REL = 0.02            # the issue's target: every figure within 2 % of its limit
 DEFAULT_RESOLUTIONS = "80,56.57,40,28.28,20,14.14"
 DEFAULT_DELTA_ETA = "0.35,0.77,-0.20"
 DEFAULT_RESOLUTION = 40.0     # BOGAZ_MESH_DEFAULT_RESOLUTION (mesh/bogaz_mesh.h)
@@ -124,7 +126,7 @@ def analyse(hs, fs, r, h_default):
     (ascending h; the first three are the finest)."""
     h1, f1, f2, f3 = hs[0], fs[0], fs[1], fs[2]
     e21, e32 = f2 - f1, f3 - f2
-    res = {"status": None, "p": None, "limit": None, "C": None, "gci_fine": None, "rel_error": None,
+    res = {"status": None, "p": None, "resolution_for_target_m": None, "limit": None, "C": None, "gci_fine": None, "rel_error": None,
            "rel_error_default": None, "rel_error_default_model": None, "spread_finest": None}
     scale = max(abs(f1), 1e-300)
     spread = (max(fs[:3]) - min(fs[:3])) / scale
@@ -146,7 +148,8 @@ def analyse(hs, fs, r, h_default):
     p = math.log(e32 / e21) / math.log(r)
     res["p"] = p
     if not (ORDER_RANGE[0] <= p <= ORDER_RANGE[1]):
-        res["status"] = "order-not-credible"
+        # p < 0: the changes grow as the mesh is refined, the levels are not converging
+        res["status"] = "not-converging" if p < 0 else "order-not-credible"
         res["rel_error_default"] = abs(fs[idef] - f1) / scale if have_default else None
         return res
     res["status"] = "monotone"
@@ -158,6 +161,8 @@ def analyse(hs, fs, r, h_default):
     if have_default:
         res["rel_error_default"] = res["rel_error"][idef]
     res["rel_error_default_model"] = abs(C) * h_default ** p / abs(limit)
+    # the resolution at which the model's error is TARGET_REL (an extrapolation below the finest level)
+    res["resolution_for_target_m"] = (TARGET_REL * abs(limit) / abs(C)) ** (1 / p) if C != 0 else None
     # the coarser triplet's order, when there is one: how far the levels are from the asymptotic range
     if len(fs) >= 4:
         a, b = fs[2] - fs[1], fs[3] - fs[2]
@@ -217,7 +222,7 @@ def main():
               "method": "Richardson extrapolation on the three finest levels (Roache 1998; Celik et al. 2008); "
                         "f(h) = limit + C h^p, relative error |C| h^p / |limit|",
               "refinement_ratio": r, "safety_factor": SAFETY_FACTOR, "credible_order_range": list(ORDER_RANGE),
-              "converged_rel": CONVERGED_REL, "default_resolution_m": args.default_resolution,
+              "converged_rel": CONVERGED_REL, "target_rel": TARGET_REL, "default_resolution_m": args.default_resolution,
               "fit_resolutions_m": hs[:3],
               "levels": [{k: v for k, v in levels[h].items() if k != "per"} for h in hs], "delta_eta": []}
     rows = []
@@ -259,7 +264,7 @@ def main():
     for d in deta:
         md += ["", f"## delta eta {d:+.2f} m", "",
                "| quantity | where | " + " | ".join(f"{h:g} m" for h in hs) + " | status | p | limit | GCI fine | error at "
-               f"{args.default_resolution:g} m |", "|---|---|" + "---|" * len(hs) + "---|---|---|---|---|"]
+               f"{args.default_resolution:g} m | h for {100 * TARGET_REL:g} % (m) |", "|---|---|" + "---|" * len(hs) + "---|---|---|---|---|---|"]
         for dd, q in rows:
             if dd != d:
                 continue
@@ -268,7 +273,8 @@ def main():
             if q["status"] != "monotone" and err:
                 err += " (vs finest)"
             md.append(f"| {q['name']} | {q['where']} | " + " | ".join(f.format(v) for v in q["values"]) +
-                      f" | {q['status']} | {num(q['p'], '{:.2f}')} | {num(q['limit'], f)} | {pct(q['gci_fine'])} | {err} |")
+                      f" | {q['status']} | {num(q['p'], '{:.2f}')} | {num(q['limit'], f)} | {pct(q['gci_fine'])} | {err} |"
+                      f" {num(q['resolution_for_target_m'], '{:.1f}')} |")
     write_text(args.out + ".md", "\n".join(md) + "\n")
 
     # figure: |f - f_inf| / |f_inf| against h per delta eta, monotone quantities

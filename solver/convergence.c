@@ -97,9 +97,10 @@ static PetscErrorCode ReadModel(const char path[], const char where[], const cJS
     m->have = PETSC_TRUE;
   } else {
     PetscCheck(!strcmp(status->valuestring, "oscillatory") || !strcmp(status->valuestring, "order-not-credible") ||
-                 !strcmp(status->valuestring, "converged"),
-               PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: member %sstatus '%s' is none of monotone, oscillatory, order-not-credible, converged",
-               path, where, status->valuestring);
+                 !strcmp(status->valuestring, "not-converging") || !strcmp(status->valuestring, "converged"),
+               PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+               "%s: member %sstatus '%s' is none of monotone, oscillatory, order-not-credible, not-converging, converged", path, where,
+               status->valuestring);
     /* a converged quantity has no model but no error either: zero at every studied resolution */
     if (!strcmp(status->valuestring, "converged")) {
       m->have  = PETSC_TRUE;

@@ -195,7 +195,8 @@ static PetscErrorCode SetUpMeshError(SweConvergence conv, PetscReal h, const cha
                           (double)hmin, (double)hmax, path));
   } else {
     PetscCall(SweScenarioWriterSetConvergence(w, conv, h));
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  mesh error: the scenarios carry the relative errors at %.1f m of %s\n", (double)h, path));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  mesh error: the scenarios carry the relative errors at %.1f m of %s where it has an error model\n",
+                          (double)h, path));
   }
   PetscFunctionReturn(0);
 }
