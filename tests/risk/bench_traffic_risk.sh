@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Benchmark on the Delta-eta = 0.35 m scenario of swe-solve, both on this machine's 2 cores (2 MPI
-# ranks; serial when no mpiexec is given): the default Bosphorus risk study (both directions,
-# every region, default bins), target <= 60 s; and Monte Carlo with 50,000 transits (25,000 per
-# direction, 500,000 region runs), target <= 120 s.
+# ranks; serial when no mpiexec is given): the default Bosphorus risk study with every casualty
+# category (both directions, every region, default bins, the failure runs), target <= 60 s; and
+# Monte Carlo with 50,000 transits (25,000 per direction, 500,000 region runs, a tenth of them
+# branching failure runs), target <= 300 s.
 set -u
 solve=$1
 risk=$2
@@ -24,13 +25,17 @@ d = json.load(open(sys.argv[1]))
 m = json.load(open(sys.argv[2]))
 ranks = 2 if int(sys.argv[3]) else 1
 print(f"bench_traffic_risk: {ranks} rank(s)")
-print(f"bench_traffic_risk: discretised default study: {d['runs']} runs in {d['seconds']:.1f} s "
-      f"({d['runs'] / d['seconds']:.0f} runs/s; target <= 60 s)")
-print(f"bench_traffic_risk: Monte Carlo, 50,000 transits (25,000 per direction): {m['runs']} runs in {m['seconds']:.1f} s "
-      f"({m['runs'] / m['seconds']:.0f} runs/s; target <= 120 s)")
+print(f"bench_traffic_risk: discretised default study: {d['runs']} runs and {d['failure_runs']} failure runs in {d['seconds']:.1f} s "
+      f"(target <= 60 s)")
+print(f"bench_traffic_risk: Monte Carlo, 50,000 transits (25,000 per direction): {m['runs']} runs and {m['failure_runs']} failure runs "
+      f"in {m['seconds']:.1f} s (target <= 300 s)")
 t = m["totals"]
 print(f"bench_traffic_risk: Monte Carlo totals: accidents {t['accidents_total']:.4g} per year "
       f"[{t['accidents_total_interval'][0]:.4g}, {t['accidents_total_interval'][1]:.4g}], collision {t['collision']:.3g} "
       f"[{t['collision_interval'][0]:.3g}, {t['collision_interval'][1]:.3g}], grounding {t['grounding']:.3g} per year")
-sys.exit(0 if d["seconds"] <= 60 and m["seconds"] <= 120 else 1)
+for k, v in t["accidents_per_year"].items():
+    ci = t["accidents_interval"][k]
+    print(f"bench_traffic_risk: Monte Carlo {k}: {v:.4g} [{ci[0]:.4g}, {ci[1]:.4g}] per year "
+          f"(discretised {d['totals']['accidents_per_year'][k]:.4g})")
+sys.exit(0 if d["seconds"] <= 60 and m["seconds"] <= 300 else 1)
 PY

@@ -5,7 +5,9 @@
 
 #include "bogaz_risk.h"
 
+#include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 /* A run that crosses its nline lines (the region's checklines, then its exit station) at
    x_in + (k + 1) drift / nline, k = 0 .. nline - 1, without contact, leaving straight on the
@@ -104,6 +106,32 @@ static inline RiskLine RiskTestLine(PetscReal s, PetscReal length, PetscReal wet
   L.lane[RISK_NORTH] = lane_north;
   L.lane[RISK_SOUTH] = lane_south;
   return L;
+}
+
+/* The Bosphorus traffic file with textual substitutions (pairs from, to; NULL-terminated), written
+   to path, to make a variant or a bad file. */
+static inline PetscErrorCode RiskTestTrafficVariant(const char *const subs[], char path[], size_t len)
+{
+  FILE  *in = fopen(BOGAZ_DATADIR "/bosphorus/traffic.json", "rb"), *out;
+  char   buf[1 << 16], tmp[1 << 16];
+  size_t n;
+
+  PetscFunctionBegin;
+  PetscCheck(in, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "no Bosphorus traffic file");
+  n      = fread(buf, 1, sizeof(buf) - 1, in);
+  buf[n] = 0;
+  fclose(in);
+  for (PetscInt k = 0; subs[k]; k += 2) {
+    char *hit = strstr(buf, subs[k]);
+    PetscCheck(hit, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "'%s' not in the traffic file", subs[k]);
+    snprintf(tmp, sizeof(tmp), "%.*s%s%s", (int)(hit - buf), buf, subs[k + 1], hit + strlen(subs[k]));
+    strcpy(buf, tmp);
+  }
+  snprintf(path, len, "traffic_variant_%d.json", (int)getpid());
+  out = fopen(path, "wb");
+  fputs(buf, out);
+  fclose(out);
+  PetscFunctionReturn(0);
 }
 
 #endif

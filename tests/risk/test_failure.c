@@ -14,31 +14,6 @@
 #define NREG   2
 #define NCHECK 4
 
-/* The Bosphorus traffic file with textual substitutions (pairs from, to; NULL-terminated). */
-static PetscErrorCode Variant(const char *const subs[], char path[], size_t len)
-{
-  FILE  *in = fopen(BOGAZ_DATADIR "/bosphorus/traffic.json", "rb"), *out;
-  char   buf[1 << 16], tmp[1 << 16];
-  size_t n;
-
-  PetscFunctionBegin;
-  PetscCheck(in, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "no Bosphorus traffic file");
-  n      = fread(buf, 1, sizeof(buf) - 1, in);
-  buf[n] = 0;
-  fclose(in);
-  for (PetscInt k = 0; subs[k]; k += 2) {
-    char *hit = strstr(buf, subs[k]);
-    PetscCheck(hit, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "'%s' not in the traffic file", subs[k]);
-    snprintf(tmp, sizeof(tmp), "%.*s%s%s", (int)(hit - buf), buf, subs[k + 1], hit + strlen(subs[k]));
-    strcpy(buf, tmp);
-  }
-  snprintf(path, len, "traffic_failure_%d.json", (int)getpid());
-  out = fopen(path, "wb");
-  fputs(buf, out);
-  fclose(out);
-  PetscFunctionReturn(0);
-}
-
 /* A study of the synthetic strait (NREG regions of NCHECK checklines and their exit station,
    RISK_TEST_LINE_SPACING apart) with failure runs; the totals and the study's one LOA node. */
 typedef struct {
@@ -125,7 +100,7 @@ static PetscErrorCode Run(void)
 
   PetscFunctionBegin;
   PetscCall(RiskTrafficLoad(BOGAZ_DATADIR "/bosphorus/traffic.json", &T));
-  PetscCall(Variant(no_tug, path, sizeof(path)));
+  PetscCall(RiskTestTrafficVariant(no_tug, path, sizeof(path)));
   PetscCall(RiskTrafficLoad(path, &Tn));
   unlink(path);
   EXPECT(T.failures.have && T.failures.tug && !Tn.failures.tug, "traffic failures read: have %d tug %d, variant tug %d", (int)T.failures.have,

@@ -2,31 +2,18 @@
 /* Traffic description: the Bosphorus file, distribution bins and quantiles, bad files refused. */
 #include "bogaz_risk.h"
 #include "bogaz_test.h"
+#include "risk_test.h"
 
 #include <stdio.h>
 #include <string.h>
 #include <unistd.h>
 
-/* Write the Bosphorus traffic file with one textual substitution, to make a bad file. */
+/* The Bosphorus traffic file with one textual substitution. */
 static PetscErrorCode Variant(const char *from, const char *to, char path[], size_t len)
 {
-  FILE  *in = fopen(BOGAZ_DATADIR "/bosphorus/traffic.json", "rb"), *out;
-  char   buf[1 << 16], *hit;
-  size_t n;
-
+  const char *subs[] = {from, to, NULL};
   PetscFunctionBegin;
-  PetscCheck(in, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "no Bosphorus traffic file");
-  n      = fread(buf, 1, sizeof(buf) - 1, in);
-  buf[n] = 0;
-  fclose(in);
-  snprintf(path, len, "traffic_variant_%d.json", (int)getpid());
-  out = fopen(path, "wb");
-  hit = strstr(buf, from);
-  PetscCheck(hit, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "'%s' not in the traffic file", from);
-  fwrite(buf, 1, (size_t)(hit - buf), out);
-  fputs(to, out);
-  fputs(hit + strlen(from), out);
-  fclose(out);
+  PetscCall(RiskTestTrafficVariant(subs, path, len));
   PetscFunctionReturn(0);
 }
 
