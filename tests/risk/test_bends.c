@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Failure-to-turn bends: points without a turn are no bends, and a course out through an open boundary never meets the shore. */
+/* Failure-to-turn bends: points without a turn are no bends, a course out through an open boundary never meets the shore, and the sailed failure to
+ * turn in still water against the straight-line term. */
 #include "risk_impl.h"
 #include "bogaz_test.h"
 #include "risk_test.h"
@@ -125,6 +126,140 @@ static PetscErrorCode FailureToTurn(BogazCurrent cur, PetscInt n, const PetscRea
   PetscFunctionReturn(0);
 }
 
+/* The sailed failure to turn of a real ship (LOA 100 m, LOS-PID) in still water, in the channel:
+   the route runs north at x = 200 m, turns 30 deg to starboard at y = 3000 m and back to north at
+   B = (700, 3866) m, whose course ahead meets the east wall 600 m on. */
+typedef struct {
+  Ship         ship;
+  BogazCurrent cur;
+  ShipRoute    route;
+  PetscReal    n, hold_from;
+} StillBend;
+
+static PetscErrorCode StillFail(void *ctx, PetscInt dir, PetscInt region, PetscReal loa, PetscReal eps, PetscReal tau, const RiskRun *run,
+                                const RiskFailure *f, RiskFailureTrack *tr)
+{
+  StillBend        *C = (StillBend *)ctx;
+  ShipAutopilot     ap;
+  ShipFailureSpec   spec;
+  ShipFailureResult res;
+  ShipState         st0;
+
+  PetscFunctionBegin;
+  (void)dir, (void)region, (void)loa, (void)eps, (void)tau;
+  PetscCall(PetscMemzero(&st0, sizeof(st0)));
+  st0.t = run->start[0], st0.x = run->start[1], st0.y = run->start[2], st0.psi = run->start[3];
+  st0.u = run->start[4], st0.v = run->start[5], st0.r = run->start[6], st0.delta = run->start[7];
+  st0.hint[0] = st0.hint[1] = st0.hint[2] = -1;
+  PetscCall(ShipAutopilotCreate(C->ship, &ap));
+  PetscCall(ShipAutopilotSetRoute(ap, C->route));
+  PetscCall(ShipAutopilotSetUp(ap));
+  PetscCall(ShipFailureSpecDefault(&spec));
+  spec.type        = SHIP_FAILURE_NO_TURN;
+  spec.n           = C->n;
+  spec.side        = -1; /* the route turns to port at B */
+  spec.hold_from_s = C->hold_from;
+  spec.hold        = f->hold;
+  spec.horizon     = f->horizon;
+  spec.s_end       = 3500 + 1500;
+  PetscCall(ShipFailureRun(C->ship, ap, C->cur, C->route, &st0, &spec, &res));
+  tr->n         = res.t_fail == res.t_fail ? PetscMax(1, PetscMin(res.ntrack, RISK_FAILURE_SAMPLES)) : 0;
+  tr->t_contact = tr->n && res.event.type != SHIP_EVENT_NONE ? res.event.t - res.t_fail : PETSC_INFINITY;
+  for (PetscInt i = 0; i < tr->n; i++) tr->t[i] = i < res.ntrack ? res.track[SHIP_FAILURE_TRACK_COLS * i] : 0;
+  PetscCall(ShipFailureResultReset(&res));
+  PetscCall(ShipAutopilotDestroy(&ap));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode StillWaterNoTurn(BogazCurrent cur)
+{
+  const PetscReal     xy[8] = {200, 500, 200, 3000, 700, 3000 + 500 / tan(PETSC_PI / 6), 700, 9500}, U = 5.0, sB = 3500;
+  StillBend           C;
+  ShipAutopilot       ap;
+  ShipParticulars     par;
+  RiskTraffic         T;
+  RiskRun             run;
+  RiskFailureSite     site;
+  ShipState           st;
+  ShipManoeuvreSpec   ms;
+  ShipManoeuvreResult mr;
+  PetscReal           look, out[RISK_NFIG], Tc, B[2] = {xy[4], xy[5]}, dB, dw, p0[2], psi0, A, Pw, Plo;
+  PetscInt64          nfail   = 0;
+  PetscInt            bend[1] = {0};
+
+  PetscFunctionBegin;
+  C.cur = cur;
+  PetscCall(ShipRouteCreate(4, xy, &C.route));
+  PetscCall(ShipCreate(PETSC_COMM_SELF, &C.ship));
+  PetscCall(ShipSetLOA(C.ship, 100));
+  PetscCall(ShipSetUp(C.ship));
+  PetscCall(ShipGetParticulars(C.ship, &par));
+  PetscCall(ShipPropellerForSpeed(C.ship, U, &C.n));
+  PetscCall(ShipAutopilotCreate(C.ship, &ap));
+  PetscCall(ShipAutopilotSetRoute(ap, C.route));
+  PetscCall(ShipAutopilotSetUp(ap));
+  PetscCall(ShipAutopilotGetLookAhead(ap, &look));
+  PetscCall(ShipAutopilotDestroy(&ap));
+  C.hold_from = sB - look;
+  /* the run: from (200, 800) on the route, heading north at U */
+  PetscCall(PetscMemzero(&run, sizeof(run)));
+  PetscCall(ShipStateInit(C.ship, cur, 0, 200, 800, 0, U, &st));
+  run.start[0] = st.t, run.start[1] = st.x, run.start[2] = st.y, run.start[3] = st.psi;
+  run.start[4] = st.u, run.start[5] = st.v, run.start[6] = st.r, run.start[7] = st.delta;
+  run.mean_sog = U;
+  dB           = RiskRayToShore(cur, B, PETSC_PI / 6);
+  PetscCall(RiskTrafficLoad(BOGAZ_DATADIR "/bosphorus/traffic.json", &T));
+  T.failures.have = PETSC_FALSE; /* the failure to turn only */
+  Tc              = T.check_interval_s;
+  PetscCall(PetscMemzero(&site, sizeof(site)));
+  site.traffic = &T, site.fail = StillFail, site.ctx = &C, site.horizon = 900, site.nbend = 1, site.bend = bend, site.bend_dist = &dB;
+  PetscCall(RiskFailureRunFigures(&site, 100, 1, 0, par.d, &run, NULL, out, &nfail));
+  {
+    /* where the hold begins: her position and heading there (a hold of 0 s), and the distance
+       straight ahead to the wall from there; the forward reach of her hard turn from a 35 deg
+       turning test (the advance, at 90 deg of heading change: an upper bound for the 30 deg she
+       needs) */
+    ShipAutopilot     a2;
+    ShipFailureSpec   sp;
+    ShipFailureResult fr;
+    PetscCall(ShipAutopilotCreate(C.ship, &a2));
+    PetscCall(ShipAutopilotSetRoute(a2, C.route));
+    PetscCall(ShipAutopilotSetUp(a2));
+    PetscCall(ShipFailureSpecDefault(&sp));
+    sp.type = SHIP_FAILURE_NO_TURN, sp.n = C.n, sp.side = -1, sp.hold_from_s = C.hold_from, sp.hold = 0, sp.horizon = 1, sp.s_end = sB + 1500;
+    PetscCall(ShipFailureRun(C.ship, a2, cur, C.route, &st, &sp, &fr));
+    p0[0] = fr.track[1], p0[1] = fr.track[2], psi0 = fr.track[3];
+    PetscCall(ShipFailureResultReset(&fr));
+    PetscCall(ShipAutopilotDestroy(&a2));
+  }
+  dw = RiskRayToShore(cur, p0, psi0);
+  PetscCall(ShipManoeuvreSpecDefault(&ms));
+  ms.speed = U;
+  PetscCall(ShipManoeuvreRun(C.ship, &ms, &mr));
+  A = mr.advance;
+  PetscCall(ShipManoeuvreResultReset(&mr));
+  Pw  = exp(-dw / (U * Tc));                       /* the straight-line term from where the hold begins */
+  Plo = exp(-(dw - A - 0.5 * par.loa) / (U * Tc)); /* ... less the turn's reach and half her length */
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD,
+                        "still water, a 30 deg bend 600 m from the wall: sailed P %.4f (%lld failure runs); straight-line term at the bend %.4f, "
+                        "from the wheel-over point (%.0f m ahead, look-ahead %.0f m, heading %.1f deg) %.4f, less the advance %.0f m and half "
+                        "her length %.4f\n",
+                        (double)out[RISK_FIG_NO_TURN], (long long)nfail, exp(-dB / (U * Tc)), (double)dw, (double)look,
+                        (double)(psi0 * 180 / PETSC_PI), (double)Pw, (double)A, (double)Plo));
+  EXPECT(PetscAbsReal(dB - 600) < 10.5, "the course ahead of the bend meets the wall after %g m (600 expected)", (double)dB);
+  /* she is still swinging out of the first turn where the hold begins (LOS-PID overshoots by a few degrees) */
+  EXPECT(PetscAbsReal(psi0 * 180 / PETSC_PI - 30) < 10, "the hold begins on a heading of %g deg (the incoming leg's 30 deg)",
+         (double)(psi0 * 180 / PETSC_PI));
+  EXPECT(out[RISK_FIG_NO_TURN] >= Pw && out[RISK_FIG_NO_TURN] <= Plo,
+         "sailed failure to turn in still water P = %.4f outside [%.4f, %.4f]: the straight-line term from the wheel-over point, and the same less "
+         "the turn's advance and half her length",
+         (double)out[RISK_FIG_NO_TURN], (double)Pw, (double)Plo);
+  PetscCall(RiskTrafficDestroy(&T));
+  PetscCall(ShipDestroy(&C.ship));
+  PetscCall(ShipRouteDestroy(&C.route));
+  PetscFunctionReturn(0);
+}
+
 int main(int argc, char **argv)
 {
   BogazCurrent     cur;
@@ -170,6 +305,7 @@ int main(int argc, char **argv)
            (double)total);
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "failure to turn at the bend of the channel: %.4g accidents a year\n", (double)ftt[2]));
   }
+  PetscCall(StillWaterNoTurn(cur));
   PetscCall(BogazCurrentDestroy(&cur));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s: %d failure(s)\n", argv[0], bogaz_test_failures));
   PetscCall(PetscFinalize());
