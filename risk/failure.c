@@ -4,14 +4,12 @@
 
 #include <math.h>
 
-static PetscReal Phi(PetscReal z) { return 0.5 * erfc(-z * 0.70710678118654752); }
-
 PetscReal RiskFailureSurvival(const RiskFailures *F, const RiskFailureTrack *tr, PetscReal T, PetscReal t)
 {
   PetscReal th = t / 3600.0, fr = 0, fu = 0, fa = 0, tlast = NAN;
   if (!(t > 0)) return 1;
   /* repair: lognormal in hours, shifted by loc (scipy's lognorm(s, loc, scale)) */
-  if (th > F->repair_loc_h) fr = Phi(log((th - F->repair_loc_h) / F->repair_scale_h) / F->repair_s);
+  if (th > F->repair_loc_h) fr = RiskNormalCDF(log((th - F->repair_loc_h) / F->repair_scale_h) / F->repair_s);
   if (F->tug) fu = RiskDistCDF(&F->tug_response_s, t);
   /* the anchor is let go once it is ready (delay D) and as soon as it can hold (depth and speed):
      it has held by t if it was ready by the last sample before t at which it could hold */

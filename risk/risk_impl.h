@@ -20,6 +20,9 @@ PetscBool RiskBendTurns(PetscReal turn_deg);
    still afloat there. Pure. */
 PetscReal RiskRayToShore(BogazCurrent cur, const PetscReal p[2], PetscReal heading);
 
+/* The standard normal distribution function (traffic.c). Pure. */
+PetscReal RiskNormalCDF(PetscReal z);
+
 /* ------------------------------------------------------------ failure runs (failure.c) */
 
 /* Per-transit figures of one run's failures (RiskFailureRunFigures): probability that a blackout,

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Traffic description: JSON reader with validation, and the 1-D distributions it is made of. */
-#include "bogaz_risk.h"
+#include "risk_impl.h"
 #include "bogaz_support.h"
 
 #include <cjson/cJSON.h>
@@ -10,7 +10,7 @@
 
 /* ------------------------------------------------------------ distributions */
 
-static PetscReal Phi(PetscReal z) { return 0.5 * erfc(-z * 0.70710678118654752) /* 1/sqrt(2) */; }
+PetscReal RiskNormalCDF(PetscReal z) { return 0.5 * erfc(-z * 0.70710678118654752) /* 1/sqrt(2) */; }
 
 PetscReal RiskDistCDF(const RiskDist *d, PetscReal x)
 {
@@ -18,8 +18,8 @@ PetscReal RiskDistCDF(const RiskDist *d, PetscReal x)
   if (x >= d->hi) return 1;
   switch (d->type) {
   case RISK_DIST_NORMAL: {
-    PetscReal a = Phi((d->lo - d->mean) / d->sd), b = Phi((d->hi - d->mean) / d->sd);
-    return (Phi((x - d->mean) / d->sd) - a) / (b - a);
+    PetscReal a = RiskNormalCDF((d->lo - d->mean) / d->sd), b = RiskNormalCDF((d->hi - d->mean) / d->sd);
+    return (RiskNormalCDF((x - d->mean) / d->sd) - a) / (b - a);
   }
   case RISK_DIST_UNIFORM: return (x - d->lo) / (d->hi - d->lo);
   case RISK_DIST_HISTOGRAM: {
