@@ -786,12 +786,11 @@ static PetscErrorCode CasualtyRegion(RiskStudy S, PetscInt r, RiskDensity **dens
 
 /* Grounding (categories I and II), the failures' accidents and the totals of a region. fs holds the
    region's per-transit failure figures, fs[dir * RISK_NFIG + q]. */
-static void Accidents(RiskStudy S, PetscInt r, const PetscReal *fs, RiskRegionResult *res)
+static void Accidents(RiskStudy S, const PetscReal *fs, RiskRegionResult *res)
 {
   const RiskTraffic *T     = &S->traffic;
   PetscReal          Q[2]  = {T->transits_per_year * T->share[0], T->transits_per_year * T->share[1]};
   PetscBool          drift = (PetscBool)(Failing(S) && T->failures.have);
-  (void)r;
   for (int dir = 0; dir < 2; dir++) {
     PetscReal *a                       = res->accidents_dir[dir];
     res->lambda[dir]                   = Q[dir] * res->p_ground[dir];
@@ -820,23 +819,14 @@ static void Accidents(RiskStudy S, PetscInt r, const PetscReal *fs, RiskRegionRe
 static PetscErrorCode RegionFigures(RiskStudy S, PetscInt r, RiskDensity **dd[2], PetscReal *sog[2], const PetscReal *fs, RiskRegionResult *res)
 {
   PetscInt   nl = S->nloa, nreg = S->nregion;
-  PetscReal *sg[2], sgn[2], sgm[2] = {0, 0}, wm[2] = {0, 0};
+  PetscReal *sg[2];
 
   PetscFunctionBegin;
   PetscCall(PetscMalloc2(nl, &sg[0], nl, &sg[1]));
   for (int dir = 0; dir < 2; dir++)
-    for (PetscInt l = 0; l < nl; l++) {
-      sg[dir][l] = sog[dir][l * nreg + r];
-      if (sg[dir][l] == sg[dir][l]) {
-        sgm[dir] += S->loa_mass[l] * sg[dir][l];
-        wm[dir] += S->loa_mass[l];
-      }
-    }
-  sgn[0] = wm[0] > 0 ? sgm[0] / wm[0] : NAN;
-  sgn[1] = wm[1] > 0 ? sgm[1] / wm[1] : NAN;
+    for (PetscInt l = 0; l < nl; l++) sg[dir][l] = sog[dir][l * nreg + r];
   PetscCall(CasualtyRegion(S, r, dd, sg, res));
-  (void)sgn;
-  Accidents(S, r, fs, res);
+  Accidents(S, fs, res);
   PetscCall(PetscFree2(sg[0], sg[1]));
   PetscFunctionReturn(0);
 }
