@@ -148,6 +148,33 @@ static PetscErrorCode WriteRun(hid_t g, const BogazScenarioRun *r)
   PetscFunctionReturn(0);
 }
 
+/* The mesh error's region datasets of a steady scenario (solver/FORMAT.md, "Mesh error"): the
+   relative error of each region's figure in the table named by attribute error_of. */
+static PetscErrorCode WriteMeshErrorRegions(BogazMesh mesh, hid_t g, const BogazScenarioMeshError *e)
+{
+  static const char *const name[2] = {"region_peak_speed_rel_error_estimate", "region_mean_speed_rel_error_estimate"};
+  const BogazScenarioTable of[2]   = {BOGAZ_SCENARIO_REGION_PEAK, BOGAZ_SCENARIO_REGION_MEAN};
+  const PetscReal         *v[2]    = {e->region_peak_speed, e->region_mean_speed};
+  const char *const       *rnames;
+  PetscInt                 nreg;
+
+  PetscFunctionBegin;
+  PetscCall(BogazMeshGetRegions(mesh, &nreg, NULL, &rnames));
+  for (PetscInt k = 0; k < 2; k++) {
+    hid_t ds;
+    if (!v[k]) continue;
+    PetscCheck(e->nregion == nreg && nreg > 0, PETSC_COMM_SELF, PETSC_ERR_ARG_SIZ,
+               "%" PetscInt_FMT " region errors for a mesh of %" PetscInt_FMT " regions", e->nregion, nreg);
+    PetscCall(Table(g, name[k], "region", nreg, v[k], "1"));
+    PetscCall(NameDataset(g, name[k], "region_names", nreg, rnames));
+    ds = H5Dopen2(g, name[k], H5P_DEFAULT);
+    BogazH5Check(ds >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot reopen dataset %s", name[k]);
+    PetscCall(BogazH5WriteAttrString(ds, "error_of", TableName[of[k]]));
+    H5Dclose(ds);
+  }
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode WriteInfo(hid_t g, BogazScenarioKind kind, const BogazScenarioInfo *info)
 {
   PetscFunctionBegin;
@@ -202,6 +229,7 @@ PetscErrorCode BogazScenarioWriteSteady(hid_t file, BogazMesh mesh, const char n
   PetscCall(CreateGroup(file, name, &g));
   PetscCall(WriteInfo(g, BOGAZ_SCENARIO_STEADY, info));
   PetscCall(WriteLevel(mesh, g, level));
+  if (info->run && info->run->mesh_error) PetscCall(WriteMeshErrorRegions(mesh, g, info->run->mesh_error));
   H5Gclose(g);
   PetscFunctionReturn(0);
 }

@@ -210,8 +210,10 @@ PetscErrorCode SweScenarioWriterGetLast(SweScenarioWriter w, PetscInt *nstation,
 
 /* The mesh error of the scenarios: with a study set (below), every steady scenario carries the
    study's relative errors at resolution (m) for its delta eta (FORMAT.md, "Mesh error"); nothing is
-   written where the study has no error model or resolution lies outside its levels. The study is
-   kept (borrowed): it must outlive the writer. NULL: none. Not collective. */
+   written where the study has no error model or resolution lies outside its levels. A study with
+   regional quantities must have the mesh's regions (SweConvergenceCheckRegions); then the
+   scenarios also carry each region's errors. The study is kept (borrowed): it must outlive the
+   writer. NULL: none. Not collective. */
 PetscErrorCode SweScenarioWriterSetConvergence(SweScenarioWriter w, SweConvergence c, PetscReal resolution);
 
 /* ------------------------------------------------------------------------------------- */
@@ -241,6 +243,20 @@ PetscErrorCode SweConvergenceGetPath(SweConvergence c, const char **path);
    missing (an oscillatory quantity). Not collective. */
 PetscErrorCode SweConvergenceEstimate(SweConvergence c, SweConvergenceQuantity q, PetscReal delta_eta, PetscReal h, PetscReal *rel_error,
                                       PetscBool *studied);
+/* The regional quantities of a study: "region_peak_speed[i]" and "region_mean_speed[i]" (i = the
+   region's index), each with member "where" = the region's name. A study has them for every region
+   of its mesh or for none (then no regional error is given). */
+typedef enum { SWE_CONVERGENCE_REGION_PEAK_SPEED, SWE_CONVERGENCE_REGION_MEAN_SPEED, SWE_CONVERGENCE_NREGION_QUANTITY } SweConvergenceRegionQuantity;
+#define SWE_CONVERGENCE_MAX_REGIONS 4096
+/* The study's region count (0: no regional quantities) and names (borrowed). */
+PetscErrorCode SweConvergenceGetRegions(SweConvergence c, PetscInt *n, const char *const **names);
+/* Error unless the study's regions are the n regions names[] of what (e.g. "the mesh file m.h5"):
+   the same count and, in order, the same names; a study without regional quantities passes. */
+PetscErrorCode SweConvergenceCheckRegions(SweConvergence c, PetscInt n, const char *const names[], const char what[]);
+/* SweConvergenceEstimate for every region's quantity q: rel_error[] has one value per region of
+   the study (SweConvergenceGetRegions), NaN where no model applies. Not collective. */
+PetscErrorCode SweConvergenceEstimateRegions(SweConvergence c, SweConvergenceRegionQuantity q, PetscReal delta_eta, PetscReal h,
+                                             PetscReal rel_error[], PetscBool *studied);
 
 /* ------------------------------------------------------------------------------------- */
 /* Runs of scenarios into a scenario file: a sweep of steady states over delta eta by      */

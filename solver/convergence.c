@@ -21,10 +21,18 @@ struct _p_SweConvergence {
   PetscInt  ndeta;
   PetscReal deta[SWE_CONVERGENCE_MAX_DELTA_ETA];
   Model     model[SWE_CONVERGENCE_MAX_DELTA_ETA][SWE_CONVERGENCE_NQUANTITY];
+  /* the regional quantities: nregion regions (0: none), their names (the quantities' "where" in
+     delta_eta[0]) and models rmodel[(k nregion + i) SWE_CONVERGENCE_NREGION_QUANTITY + q] */
+  PetscInt nregion;
+  char   **rname;
+  int     *rwhere; /* per region: its peak quantity's index in delta_eta[0].quantities, for messages */
+  Model   *rmodel;
 };
 
 /* the quantities' names in the study file, in SweConvergenceQuantity order */
 static const char *const QuantityNames[SWE_CONVERGENCE_NQUANTITY] = {"flux", "peak_speed"};
+/* the regional quantities' names before "[i]", in SweConvergenceRegionQuantity order */
+static const char *const RegionQuantityNames[SWE_CONVERGENCE_NREGION_QUANTITY] = {"region_peak_speed", "region_mean_speed"};
 
 static PetscErrorCode ReadText(const char path[], char **text)
 {
@@ -110,6 +118,101 @@ static PetscErrorCode ReadModel(const char path[], const char where[], const cJS
   PetscFunctionReturn(0);
 }
 
+/* Entry i of quantities (where names it): *q the regional quantity and *r the region it is of, or
+ *q = -1 when it is not a regional one. A name that starts as one must be NAME[INDEX] exactly. */
+static PetscErrorCode RegionQuantity(const char path[], const char where[], const cJSON *qs, int i, PetscInt *q, PetscInt *r)
+{
+  const cJSON *name = cJSON_GetObjectItemCaseSensitive(cJSON_GetArrayItem(qs, i), "name");
+
+  PetscFunctionBegin;
+  *q = -1;
+  *r = -1;
+  if (!cJSON_IsString(name)) PetscFunctionReturn(0);
+  for (PetscInt j = 0; j < SWE_CONVERGENCE_NREGION_QUANTITY; j++) {
+    size_t      len = strlen(RegionQuantityNames[j]);
+    const char *s   = name->valuestring + len;
+    long        idx = 0;
+    int         digits;
+    if (strncmp(name->valuestring, RegionQuantityNames[j], len) || *s != '[') continue;
+    for (digits = 0, s++; *s >= '0' && *s <= '9' && digits < 8; s++, digits++) idx = 10 * idx + (*s - '0');
+    PetscCheck(digits > 0 && s[0] == ']' && s[1] == 0 && idx < SWE_CONVERGENCE_MAX_REGIONS, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+               "%s: member %squantities[%d].name '%s' is not %s[INDEX] with INDEX a region index (0 to %d)", path, where, i, name->valuestring,
+               RegionQuantityNames[j], SWE_CONVERGENCE_MAX_REGIONS - 1);
+    *q = j;
+    *r = (PetscInt)idx;
+  }
+  PetscFunctionReturn(0);
+}
+
+/* The regional quantities of delta_eta[k] (where names it): delta_eta[0] sets the region count (the
+   largest index + 1) and names; every delta eta must then have both quantities of every region,
+   once, with those names. */
+static PetscErrorCode ParseRegions(const char path[], const char where[], const cJSON *qs, PetscInt k, SweConvergence c)
+{
+  const PetscInt nq    = SWE_CONVERGENCE_NREGION_QUANTITY;
+  int            nitem = cJSON_GetArraySize(qs), *at;
+  PetscInt       q, r;
+
+  PetscFunctionBegin;
+  if (k == 0) {
+    PetscInt n = 0;
+    for (int i = 0; i < nitem; i++) {
+      PetscCall(RegionQuantity(path, where, qs, i, &q, &r));
+      if (q >= 0) n = PetscMax(n, r + 1);
+    }
+    c->nregion = n;
+    PetscCall(PetscCalloc1(n + 1, &c->rname));
+    PetscCall(PetscCalloc1(n + 1, &c->rwhere));
+    PetscCall(PetscCalloc1(c->ndeta * n * nq + 1, &c->rmodel));
+  }
+  if (!c->nregion) PetscFunctionReturn(0);
+  PetscCall(PetscMalloc1(c->nregion * nq, &at));
+  for (PetscInt i = 0; i < c->nregion * nq; i++) at[i] = -1;
+  for (int i = 0; i < nitem; i++) {
+    PetscCall(RegionQuantity(path, where, qs, i, &q, &r));
+    if (q < 0) continue;
+    if (r >= c->nregion || at[r * nq + q] >= 0) {
+      PetscInt prev = r < c->nregion ? at[r * nq + q] : -1;
+      PetscCall(PetscFree(at));
+      PetscCheck(prev < 0, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+                 "%s: member %squantities[%d] repeats '%s[%" PetscInt_FMT "]' of quantities[%" PetscInt_FMT "]", path, where, i,
+                 RegionQuantityNames[q], r, prev);
+      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+              "%s: member %squantities[%d] is '%s[%" PetscInt_FMT "]' but delta_eta[0] has %" PetscInt_FMT " regions", path, where, i,
+              RegionQuantityNames[q], r, c->nregion);
+    }
+    at[r * nq + q] = i;
+  }
+  for (r = 0; r < c->nregion; r++)
+    for (q = 0; q < nq; q++) {
+      const cJSON   *e = cJSON_GetArrayItem(qs, at[r * nq + q]), *name;
+      char           wq[192];
+      PetscErrorCode ierr;
+      if (at[r * nq + q] < 0) {
+        PetscCall(PetscFree(at));
+        SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: member %squantities has no quantity named '%s[%" PetscInt_FMT "]'", path, where,
+                RegionQuantityNames[q], r);
+      }
+      PetscCall(PetscSNPrintf(wq, sizeof(wq), "%squantities[%d].", where, at[r * nq + q]));
+      ierr = ReadModel(path, wq, e, c->hmin, c->hmax, &c->rmodel[(k * c->nregion + r) * nq + q]);
+      if (!ierr) ierr = GetMember(path, wq, e, "where", PETSC_FALSE, &name);
+      if (ierr) PetscCall(PetscFree(at));
+      PetscCall(ierr);
+      if (!c->rname[r]) {
+        PetscCall(PetscStrallocpy(name->valuestring, &c->rname[r]));
+        c->rwhere[r] = at[r * nq + q];
+      } else if (strcmp(c->rname[r], name->valuestring)) {
+        PetscInt first = c->rwhere[r];
+        PetscCall(PetscFree(at));
+        SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+                "%s: member %swhere '%s' is not region %" PetscInt_FMT "'s name '%s' (delta_eta[0].quantities[%" PetscInt_FMT "].where)", path, wq,
+                name->valuestring, r, c->rname[r], first);
+      }
+    }
+  PetscCall(PetscFree(at));
+  PetscFunctionReturn(0);
+}
+
 /* The members the solver uses, checked as they are read; errors name the member. */
 static PetscErrorCode Parse(const char path[], const cJSON *root, SweConvergence c)
 {
@@ -166,6 +269,7 @@ static PetscErrorCode Parse(const char path[], const cJSON *root, SweConvergence
       PetscCall(PetscSNPrintf(wq, sizeof(wq), "%squantities[%d].", where, found));
       PetscCall(ReadModel(path, wq, q, c->hmin, c->hmax, &c->model[k][j]));
     }
+    PetscCall(ParseRegions(path, where, qs, k, c));
   }
   PetscFunctionReturn(0);
 }
@@ -188,7 +292,7 @@ PetscErrorCode SweConvergenceLoad(MPI_Comm comm, const char path[], SweConvergen
   PetscCall(PetscStrncpy(c->path, path, sizeof(c->path)));
   ierr = Parse(path, root, c);
   cJSON_Delete(root);
-  if (ierr) PetscCall(PetscFree(c));
+  if (ierr) PetscCall(SweConvergenceDestroy(&c));
   PetscCall(ierr);
   *conv = c;
   PetscFunctionReturn(0);
@@ -198,6 +302,10 @@ PetscErrorCode SweConvergenceDestroy(SweConvergence *c)
 {
   PetscFunctionBegin;
   if (!c || !*c) PetscFunctionReturn(0);
+  for (PetscInt r = 0; (*c)->rname && r < (*c)->nregion; r++) PetscCall(PetscFree((*c)->rname[r]));
+  PetscCall(PetscFree((*c)->rname));
+  PetscCall(PetscFree((*c)->rwhere));
+  PetscCall(PetscFree((*c)->rmodel));
   PetscCall(PetscFree(*c));
   PetscFunctionReturn(0);
 }
@@ -217,33 +325,80 @@ PetscErrorCode SweConvergenceGetPath(SweConvergence c, const char **path)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode SweConvergenceEstimate(SweConvergence c, SweConvergenceQuantity q, PetscReal delta_eta, PetscReal h, PetscReal *rel_error,
-                                      PetscBool *studied)
+/* The relative error at h for delta_eta from the models m[k] of one quantity at the study's delta eta k. */
+static void EstimateModels(SweConvergence c, const Model *const m[], PetscReal delta_eta, PetscReal h, PetscReal *rel_error, PetscBool *studied)
 {
   PetscInt k = -1;
 
-  PetscFunctionBegin;
-  PetscCheck(q >= 0 && q < SWE_CONVERGENCE_NQUANTITY, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "quantity %d is not a SweConvergenceQuantity",
-             (int)q);
   *rel_error = NAN;
   if (studied) *studied = PETSC_FALSE;
-  if (!(h >= c->hmin * (1 - SWE_CONVERGENCE_RANGE_TOLERANCE) && h <= c->hmax * (1 + SWE_CONVERGENCE_RANGE_TOLERANCE))) PetscFunctionReturn(0);
+  if (!(h >= c->hmin * (1 - SWE_CONVERGENCE_RANGE_TOLERANCE) && h <= c->hmax * (1 + SWE_CONVERGENCE_RANGE_TOLERANCE))) return;
   h = PetscMin(PetscMax(h, c->hmin), c->hmax);
   for (PetscInt i = 0; i < c->ndeta; i++)
     if (PetscAbsReal(c->deta[i] - delta_eta) < 1e-6) k = i;
   if (k >= 0) {
-    const Model *m = &c->model[k][q];
-    if (m->have) *rel_error = PetscAbsReal(m->C) * PetscPowReal(h, m->p) / PetscAbsReal(m->limit);
+    if (m[k]->have) *rel_error = PetscAbsReal(m[k]->C) * PetscPowReal(h, m[k]->p) / PetscAbsReal(m[k]->limit);
     if (studied) *studied = PETSC_TRUE;
   } else {
     /* a delta eta the study did not solve: the largest of the studied ones, unknown if one has no model */
     PetscReal e = 0;
     for (PetscInt i = 0; i < c->ndeta; i++) {
-      const Model *m = &c->model[i][q];
-      if (!m->have) PetscFunctionReturn(0);
-      e = PetscMax(e, PetscAbsReal(m->C) * PetscPowReal(h, m->p) / PetscAbsReal(m->limit));
+      if (!m[i]->have) return;
+      e = PetscMax(e, PetscAbsReal(m[i]->C) * PetscPowReal(h, m[i]->p) / PetscAbsReal(m[i]->limit));
     }
     *rel_error = e;
   }
+}
+
+PetscErrorCode SweConvergenceEstimate(SweConvergence c, SweConvergenceQuantity q, PetscReal delta_eta, PetscReal h, PetscReal *rel_error,
+                                      PetscBool *studied)
+{
+  const Model *m[SWE_CONVERGENCE_MAX_DELTA_ETA];
+
+  PetscFunctionBegin;
+  PetscCheck(q >= 0 && q < SWE_CONVERGENCE_NQUANTITY, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "quantity %d is not a SweConvergenceQuantity",
+             (int)q);
+  for (PetscInt k = 0; k < c->ndeta; k++) m[k] = &c->model[k][q];
+  EstimateModels(c, m, delta_eta, h, rel_error, studied);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweConvergenceEstimateRegions(SweConvergence c, SweConvergenceRegionQuantity q, PetscReal delta_eta, PetscReal h,
+                                             PetscReal rel_error[], PetscBool *studied)
+{
+  const Model *m[SWE_CONVERGENCE_MAX_DELTA_ETA];
+
+  PetscFunctionBegin;
+  PetscCheck(q >= 0 && q < SWE_CONVERGENCE_NREGION_QUANTITY, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE,
+             "quantity %d is not a SweConvergenceRegionQuantity", (int)q);
+  if (studied) *studied = PETSC_FALSE;
+  for (PetscInt r = 0; r < c->nregion; r++) {
+    for (PetscInt k = 0; k < c->ndeta; k++) m[k] = &c->rmodel[(k * c->nregion + r) * SWE_CONVERGENCE_NREGION_QUANTITY + q];
+    EstimateModels(c, m, delta_eta, h, &rel_error[r], studied);
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweConvergenceGetRegions(SweConvergence c, PetscInt *n, const char *const **names)
+{
+  PetscFunctionBegin;
+  if (n) *n = c->nregion;
+  if (names) *names = (const char *const *)c->rname;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweConvergenceCheckRegions(SweConvergence c, PetscInt n, const char *const names[], const char what[])
+{
+  PetscFunctionBegin;
+  if (!c->nregion) PetscFunctionReturn(0);
+  PetscCheck(n == c->nregion, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+             "%s: the study has %" PetscInt_FMT " regions (region_peak_speed[0] to [%" PetscInt_FMT "]) but %s has %" PetscInt_FMT
+             ": the study is not of these regions",
+             c->path, c->nregion, c->nregion - 1, what, n);
+  for (PetscInt r = 0; r < n; r++)
+    PetscCheck(names && names[r] && !strcmp(names[r], c->rname[r]), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+               "%s: region %" PetscInt_FMT " of the study is '%s' (member delta_eta[0].quantities[%d].where) but region %" PetscInt_FMT
+               " of %s is '%s'",
+               c->path, r, c->rname[r], c->rwhere[r], r, what, names && names[r] ? names[r] : "(unnamed)");
   PetscFunctionReturn(0);
 }

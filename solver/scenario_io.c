@@ -33,6 +33,7 @@ struct _p_SweScenarioWriter {
   /* mesh error of the steady scenarios (borrowed study; NULL: none) */
   SweConvergence conv;
   PetscReal      resolution;
+  PetscReal     *rerr; /* the regions' errors: peak speed (nreg), mean speed (nreg); NULL: the study has no regional quantities */
 };
 
 /* ------------------------------------------------------------ writer */
@@ -133,6 +134,7 @@ PetscErrorCode SweScenarioWriterDestroy(SweScenarioWriter *w)
   PetscCall(PetscFree3((*w)->sxy, (*w)->sn, (*w)->sname));
   PetscCall(PetscFree((*w)->cl));
   PetscCall(PetscFree((*w)->rwidth));
+  PetscCall(PetscFree((*w)->rerr));
   PetscCall(BogazScenarioWriterDestroy(&(*w)->file));
   PetscCall(LevelFree(&(*w)->last));
   for (PetscInt k = 0; k < (*w)->nlev; k++) PetscCall(LevelFree(&(*w)->lev[k]));
@@ -246,6 +248,16 @@ PetscErrorCode SweScenarioWriterSetConvergence(SweScenarioWriter w, SweConvergen
   PetscFunctionBegin;
   PetscCheck(!c || resolution > 0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "resolution %g m of the mesh error must be positive",
              (double)resolution);
+  PetscCall(PetscFree(w->rerr));
+  w->conv = NULL;
+  if (c) {
+    const char *const *names;
+    PetscInt           nstudy;
+    PetscCall(BogazMeshGetRegions(w->mesh, NULL, NULL, &names));
+    PetscCall(SweConvergenceCheckRegions(c, w->nreg, w->nreg ? names : NULL, "the scenarios' mesh"));
+    PetscCall(SweConvergenceGetRegions(c, &nstudy, NULL));
+    if (nstudy > 0) PetscCall(PetscMalloc1(2 * nstudy, &w->rerr));
+  }
   w->conv       = c;
   w->resolution = resolution;
   PetscFunctionReturn(0);
@@ -258,15 +270,25 @@ static PetscErrorCode MeshError(SweScenarioWriter w, PetscReal delta_eta, BogazS
 
   PetscFunctionBegin;
   *have = PETSC_FALSE;
+  PetscCall(PetscMemzero(e, sizeof(*e)));
   if (!w->conv) PetscFunctionReturn(0);
   PetscCall(SweConvergenceGetPath(w->conv, &e->study));
   e->resolution = w->resolution;
   PetscCall(SweConvergenceEstimate(w->conv, SWE_CONVERGENCE_FLUX, delta_eta, w->resolution, &e->flux, &studied));
   PetscCall(SweConvergenceEstimate(w->conv, SWE_CONVERGENCE_PEAK_SPEED, delta_eta, w->resolution, &e->peak_speed, NULL));
+  *have = (PetscBool)(e->flux == e->flux || e->peak_speed == e->peak_speed);
+  if (w->rerr) {
+    /* the regions of the study are those of the mesh (SweScenarioWriterSetConvergence) */
+    PetscCall(SweConvergenceEstimateRegions(w->conv, SWE_CONVERGENCE_REGION_PEAK_SPEED, delta_eta, w->resolution, w->rerr, NULL));
+    PetscCall(SweConvergenceEstimateRegions(w->conv, SWE_CONVERGENCE_REGION_MEAN_SPEED, delta_eta, w->resolution, w->rerr + w->nreg, NULL));
+    e->nregion           = w->nreg;
+    e->region_peak_speed = w->rerr;
+    e->region_mean_speed = w->rerr + w->nreg;
+    for (PetscInt r = 0; r < 2 * w->nreg; r++) *have = (PetscBool)(*have || w->rerr[r] == w->rerr[r]);
+  }
   if (studied) PetscCall(PetscSNPrintf(basis, len, "the study's delta eta %+.3f m", (double)delta_eta));
   else PetscCall(PetscSNPrintf(basis, len, "the largest over the study's delta eta (%+.3f m not studied)", (double)delta_eta));
   e->basis = basis;
-  *have    = (PetscBool)(e->flux == e->flux || e->peak_speed == e->peak_speed);
   PetscFunctionReturn(0);
 }
 

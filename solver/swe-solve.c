@@ -362,8 +362,26 @@ static PetscErrorCode Run(int argc, char **argv)
     PetscCall(BogazMeshGetDepth(mesh, &depth));
     PetscCheck(depth, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "mesh file %s has no /mesh/depth", meshfile);
     PetscCall(MeshFileResolution(mesh, &mesh_res, why, sizeof(why)));
+    if (conv) {
+      const char *const *names;
+      const PetscInt    *treg;
+      PetscInt           n;
+      char               what[PETSC_MAX_PATH_LEN + 32];
+      PetscCall(BogazMeshGetRegions(mesh, &n, &treg, &names));
+      PetscCall(PetscSNPrintf(what, sizeof(what), "the mesh file %s", meshfile));
+      PetscCall(SweConvergenceCheckRegions(conv, treg ? n : 0, treg ? names : NULL, what));
+    }
   } else {
     char prov[512];
+    if (conv) {
+      /* the study must be of the geometry's regions: refused before meshing */
+      const char *const *names;
+      PetscInt           n;
+      char               what[PETSC_MAX_PATH_LEN + 32];
+      PetscCall(BogazGeometryGetRegions(geom, &n, NULL, &names));
+      PetscCall(PetscSNPrintf(what, sizeof(what), "the geometry %s (regions.geojson)", geometry));
+      PetscCall(SweConvergenceCheckRegions(conv, n, names, what));
+    }
     PetscCall(CheckResolution(geom, res, ev ? (PetscReal)SweEventOutputCount(ev) : 0));
     PetscCall(PetscSNPrintf(prov, sizeof(prov), "swe-solve: geometry %s, resolution %g m", geometry, (double)res));
     PetscCall(BogazMeshCreateFromGeometry(PETSC_COMM_WORLD, geom, res, 4 * res, PETSC_DEFAULT, 0, PETSC_DEFAULT, prov, &mesh));
