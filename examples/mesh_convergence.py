@@ -27,7 +27,10 @@ Outputs: PREFIX.json (format bogaz-mesh-convergence, version 1: the levels with 
 time and peak memory; per delta eta and quantity the values, order, limit, C, errors and GCI),
 PREFIX.csv, PREFIX.md (markdown tables) and PREFIX.png (each quantity's |f - f_inf| / |f_inf| against h,
 log axes). --result FILE also writes the JSON there (swe-solve reads it from the geometry folder as
-mesh-convergence.json and writes the error at a scenario's resolution into the scenario file).
+mesh-convergence.json and writes the error at a scenario's resolution into the scenario file: the
+flux's and peak speed's as attributes, every region's peak and mean speed as region datasets). Each
+regional quantity region_peak_speed[i] / region_mean_speed[i] records in "where" the region's name
+from the scenario file; swe-solve refuses a study whose regions are not the mesh's by count and name.
 
 Run with Debian's python3 (h5py, numpy, matplotlib):
   /usr/bin/python3 examples/mesh_convergence.py --swe-solve build/solver/swe-solve --work out/convergence \\

@@ -2,13 +2,17 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The mesh error in the scenario files: swe-solve on a geometry folder with a mesh-convergence.json
 writes, on every steady scenario, the study's relative error |C| h^p / |limit| at the mesh's
-resolution; a folder without the file, or a resolution outside the studied levels, gives none; a bad
-study is refused naming the member.
+resolution, for the flux and the peak speed (attributes) and for every region's peak and mean speed
+(datasets region_*_speed_rel_error_estimate, NaN where the study has no model); a folder without the
+file, or a resolution outside the studied levels, gives none; a study without regional quantities
+gives the scalar ones only; a bad study, or one of other regions than the mesh's, is refused naming
+the member.
 
 Run: test_mesh_error.py SWE_SOLVE GEOMETRY_DIR (the Bosphorus folder, copied to a temporary one)
 """
 import copy
 import json
+import math
 import os
 import shutil
 import sys
@@ -36,6 +40,65 @@ STUDY = {
     ]}
 
 
+REGION_SETS = ("region_peak_speed_rel_error_estimate", "region_mean_speed_rel_error_estimate")
+
+
+def regional(names):
+    """STUDY with regional quantities for the regions names: at +0.35 m the peak speed of region r
+    monotone (r % 3 == 0), oscillatory (1) or converged (2), the mean speed monotone; at +0.77 m the
+    peak speed monotone, the mean speed of region 0 not converging and the others monotone."""
+    s = copy.deepcopy(STUDY)
+    for r, name in enumerate(names):
+        p1 = 0.6 + 0.15 * r
+        kinds = ("monotone", "oscillatory", "converged")
+        q35 = [{"name": f"region_peak_speed[{r}]", "where": name, "status": kinds[r % 3], "limit": None, "C": None, "p": None},
+               {"name": f"region_mean_speed[{r}]", "where": name, "status": "monotone", "limit": 0.4 + 0.05 * r,
+                "C": 3e-4 * (r + 1), "p": 0.8}]
+        if r % 3 == 0:
+            q35[0].update(limit=1.0 + 0.1 * r, C=(-1) ** r * 2e-3 * (r + 1) / 150.0 ** p1, p=p1)
+        q77 = [{"name": f"region_peak_speed[{r}]", "where": name, "status": "monotone", "limit": 2.0 - 0.1 * r, "C": -1e-4 * (r + 2), "p": 1.2},
+               {"name": f"region_mean_speed[{r}]", "where": name, "status": "not-converging" if r == 0 else "monotone",
+                "limit": None if r == 0 else 0.9, "C": None if r == 0 else 2e-5, "p": None if r == 0 else 1.7}]
+        # interleaved with the scalar quantities' entries, peak and mean apart: the reader finds them by name
+        s["delta_eta"][0]["quantities"] = q35[1:] + s["delta_eta"][0]["quantities"] + q35[:1]
+        s["delta_eta"][1]["quantities"] += q77
+    return s
+
+
+def model_err(q, h):
+    """|C| h^p / |limit| of a study quantity at h, computed here from the study: 0 converged, NaN without a model."""
+    if q["status"] == "converged":
+        return 0.0
+    if q["status"] != "monotone":
+        return math.nan
+    return abs(q["C"]) * h ** q["p"] / abs(q["limit"])
+
+
+def region_err(s, k, which, r, h):
+    """The error of region r's quantity which ("peak" or "mean") at delta_eta[k], or for k None (a delta
+    eta not studied) the largest over the studied ones, NaN if one has no model."""
+    find = lambda k: next(q for q in s["delta_eta"][k]["quantities"] if q["name"] == f"region_{which}_speed[{r}]")  # noqa: E731
+    if k is not None:
+        return model_err(find(k), h)
+    es = [model_err(find(k), h) for k in range(len(s["delta_eta"]))]
+    return math.nan if any(math.isnan(e) for e in es) else max(es)
+
+
+def index_of(s, k, name):
+    return next(i for i, q in enumerate(s["delta_eta"][k]["quantities"]) if q["name"] == name)
+
+
+def region_sets(path, name):
+    """The scenario's region error datasets: {dataset: (values, attrs)}."""
+    with h5py.File(path, "r") as f:
+        g = f["scenarios"][name]
+        return {k: (g[k][...], dict(g[k].attrs)) for k in g if "rel_error" in k}
+
+
+def same(a, b):
+    return (math.isnan(a) and math.isnan(b)) or abs(a - b) <= 1e-12 * abs(b)
+
+
 def flux_err(k, h):
     q = STUDY["delta_eta"][k]["quantities"][0]
     return abs(q["C"]) * h ** q["p"] / abs(q["limit"])
@@ -61,8 +124,12 @@ with tempfile.TemporaryDirectory() as tmp:
     out = os.path.join(tmp, "none.h5")
     r = bt.run_ok([solve, "--geometry", geo, "--resolution", f"{RES:g}", "--delta-eta", "0.35", "--out", out], "swe-solve without a study")
     attrs = scenarios(out)["deta_+0.350"]
-    bt.expect(not [k for k in attrs if "rel_error" in k or k.startswith("mesh_error")] and "mesh error" not in r.stdout,
-              "a folder without mesh-convergence.json: no mesh error attribute, nothing in the log")
+    bt.expect(not [k for k in attrs if "rel_error" in k or k.startswith("mesh_error")] and "mesh error" not in r.stdout
+              and not region_sets(out, "deta_+0.350"),
+              "a folder without mesh-convergence.json: no mesh error attribute or dataset, nothing in the log")
+    with h5py.File(out, "r") as f:
+        names = [bt.text(n) for n in f["scenarios/deta_+0.350/region_peak_speed_ms"].attrs["region_names"]]
+    bt.expect(len(names) >= 3, f"the geometry has regions ({len(names)})")
 
     # with the file: C h^p at 150 m, the studied delta eta's own model or the largest of the studied ones
     with open(study, "w") as fp:
@@ -85,21 +152,71 @@ with tempfile.TemporaryDirectory() as tmp:
                   for x in (a, b, c)),
               f"every scenario names the study and the resolution {RES:g} m")
     bt.expect("mesh error: the scenarios carry" in r.stdout, "the log says the scenarios carry the study's errors")
+    bt.expect(not region_sets(out, "deta_+0.350") and not region_sets(out, "deta_+0.770"),
+              "a study without regional quantities: the scalar estimates only, no region dataset")
+
+    # a study with every region's peak and mean speed: one dataset each per steady scenario, the
+    # value computed here from the study's C, p and limit (0 converged, NaN without a model)
+    RSTUDY = regional(names)
+    with open(study, "w") as fp:
+        json.dump(RSTUDY, fp)
+    out = os.path.join(tmp, "regions.h5")
+    r = bt.run_ok([solve, "--geometry", geo, "--resolution", f"{RES:g}", "--delta-eta", "0.35,0.77,-0.2", "--out", out],
+                  "swe-solve with a regional study")
+    for scen, k in (("deta_+0.350", 0), ("deta_+0.770", 1), ("deta_-0.200", None)):
+        sets = region_sets(out, scen)
+        bt.expect(sorted(sets) == sorted(REGION_SETS), f"{scen}: the datasets {', '.join(REGION_SETS)} ({', '.join(sorted(sets))})")
+        for ds, which in zip(REGION_SETS, ("peak", "mean")):
+            if ds not in sets:
+                continue
+            v, at = sets[ds]
+            want = [region_err(RSTUDY, k, which, i, RES) for i in range(len(names))]
+            bad = [(i, float(v[i]), w) for i, w in enumerate(want) if i >= len(v) or not same(float(v[i]), w)]
+            bt.expect(len(v) == len(names) and not bad, f"{scen} {ds}: |C| h^p / |limit| per region from the study (wrong: {bad[:3]})")
+            bt.expect(bt.text(at.get("location", "")) == "region" and bt.text(at.get("units", "")) == "1"
+                      and [bt.text(n) for n in at.get("region_names", [])] == names
+                      and bt.text(at.get("error_of", "")) == f"region_{which}_speed_ms",
+                      f"{scen} {ds}: location region, units 1, the region names, error_of region_{which}_speed_ms")
+    # the real numbers behind the checks above: a monotone, an oscillatory, a converged region
+    v35 = region_sets(out, "deta_+0.350")[REGION_SETS[0]][0]
+    q0 = RSTUDY["delta_eta"][0]["quantities"][index_of(RSTUDY, 0, "region_peak_speed[0]")]
+    bt.expect(abs(v35[0] - abs(q0["C"]) * RES ** q0["p"] / q0["limit"]) <= 1e-12 * v35[0] and math.isnan(v35[1]) and v35[2] == 0.0,
+              f"+0.35 m peak speed: region 0 (monotone) {v35[0]:.6g} = |C| h^p / |limit|, region 1 (oscillatory) NaN, "
+              f"region 2 (converged) 0: {list(v35[:3])}")
+    vm = region_sets(out, "deta_-0.200")[REGION_SETS[1]][0]
+    bt.expect(math.isnan(vm[0]) and not math.isnan(vm[1]),
+              f"-0.20 m (not studied) mean speed: NaN for region 0 (not converging at +0.77 m), a number for region 1: {list(vm[:2])}")
+    # the scalar attributes are as without regions
+    b = scenarios(out)["deta_+0.770"]
+    bt.expect(close(b.get("flux_rel_error_estimate", -1), flux_err(1, RES)), "the regional study keeps the scalar estimates")
+
+    # a transient event carries no estimate at all
+    ev = os.path.join(tmp, "short.txt")
+    with open(ev, "w") as fp:
+        fp.write("name short\ntime_step_s 600\noutput_every_s 600\n0 0.35\n1200 0.40\n")
+    out = os.path.join(tmp, "event.h5")
+    r = bt.run_ok([solve, "--geometry", geo, "--resolution", f"{RES:g}", "--event", ev, "--out", out], "swe-solve event with a study")
+    with h5py.File(out, "r") as f:
+        g = f["scenarios/event_short"]
+        found = [k for k in g.attrs if "rel_error" in k] + [f"{lv}/{k}" for lv in g if isinstance(g[lv], h5py.Group) for k in g[lv]
+                                                            if "rel_error" in k]
+    bt.expect(not found, f"a transient scenario: no mesh error attribute or dataset ({found})")
 
     # outside the studied levels: nothing, and the log says so
     out = os.path.join(tmp, "outside.h5")
     r = bt.run_ok([solve, "--geometry", geo, "--resolution", "250", "--delta-eta", "0.35", "--out", out], "swe-solve outside the study")
     attrs = scenarios(out)["deta_+0.350"]
-    bt.expect(not [k for k in attrs if "rel_error" in k] and "outside the 100.0-200.0 m levels" in r.stdout,
-              "250 m, outside the 100-200 m levels: no attribute, the log says so")
+    bt.expect(not [k for k in attrs if "rel_error" in k] and "outside the 100.0-200.0 m levels" in r.stdout
+              and not region_sets(out, "deta_+0.350"),
+              "250 m, outside the 100-200 m levels: no attribute or dataset, the log says so")
 
     # bad studies: refused before meshing, naming the member
-    def bad(edit, member):
-        s = copy.deepcopy(STUDY)
+    def bad(edit, member, base=None, extra=()):
+        s = copy.deepcopy(base or STUDY)
         edit(s)
         with open(study, "w") as fp:
             json.dump(s, fp)
-        r = bt.run([solve, "--geometry", geo, "--resolution", f"{RES:g}", "--delta-eta", "0.35", "--out", os.path.join(tmp, "bad.h5")])
+        r = bt.run([solve, "--geometry", geo, "--resolution", f"{RES:g}", "--delta-eta", "0.35", "--out", os.path.join(tmp, "bad.h5"), *extra])
         problems = bt.refusal(r, member)
         bt.expect(not problems and not os.path.exists(os.path.join(tmp, "bad.h5")), f"a study with a bad {member}: refused {problems}")
 
@@ -112,6 +229,44 @@ with tempfile.TemporaryDirectory() as tmp:
     bad(lambda s: s["levels"][2].__setitem__("resolution_m", -5), "member levels[2].resolution_m = -5")
     bad(lambda s: s.__setitem__("format_version", 2), "member format_version is 2")
     bad(lambda s: s.pop("delta_eta"), "member delta_eta is missing")
+
+    # bad regional quantities
+    R = RSTUDY
+    n = len(names)
+    k_mean3 = index_of(R, 1, "region_mean_speed[3]")
+    k_peak0 = index_of(R, 0, "region_peak_speed[0]")
+    k_mean2 = index_of(R, 0, "region_mean_speed[2]")
+
+    def drop_last(s):
+        for e in s["delta_eta"]:
+            e["quantities"] = [q for q in e["quantities"] if not q["name"].endswith(f"[{n - 1}]")]
+    bad(drop_last, f"the study has {n - 1} regions (region_peak_speed[0] to [{n - 2}]) but the geometry {geo} (regions.geojson) has {n}", R)
+    bad(lambda s: s["delta_eta"][1]["quantities"].pop(k_mean3), "member delta_eta[1].quantities has no quantity named 'region_mean_speed[3]'", R)
+    bad(lambda s: s["delta_eta"][0]["quantities"][k_peak0].__setitem__("C", "small"),
+        f"member delta_eta[0].quantities[{k_peak0}].C is not a finite number", R)
+    bad(lambda s: s["delta_eta"][0]["quantities"][k_mean2].__setitem__("status", 3),
+        f"member delta_eta[0].quantities[{k_mean2}].status is not a string", R)
+    bad(lambda s: s["delta_eta"][0]["quantities"][k_mean2].pop("where"), f"member delta_eta[0].quantities[{k_mean2}].where is missing", R)
+    bad(lambda s: s["delta_eta"][1]["quantities"][k_mean3].__setitem__("where", "Elsewhere"),
+        f"member delta_eta[1].quantities[{k_mean3}].where 'Elsewhere' is not region 3's name", R)
+
+    def rename(s):
+        for e in s["delta_eta"]:
+            for q in e["quantities"]:
+                if q["name"].endswith("[2]"):
+                    q["where"] = "Nowhere Bay"
+    bad(rename, f"region 2 of the study is 'Nowhere Bay' (member delta_eta[0].quantities[{index_of(R, 0, 'region_peak_speed[2]')}].where) "
+        f"but region 2 of the geometry {geo} (regions.geojson) is '{names[2]}'", R)
+    bad(lambda s: s["delta_eta"][0]["quantities"][k_mean2].__setitem__("name", "region_mean_speed[two]"),
+        f"member delta_eta[0].quantities[{k_mean2}].name 'region_mean_speed[two]' is not region_mean_speed[INDEX]", R)
+    bad(lambda s: s["delta_eta"][1]["quantities"].append(dict(s["delta_eta"][1]["quantities"][k_mean3])),
+        f"member delta_eta[1].quantities[{len(R['delta_eta'][1]['quantities'])}] repeats 'region_mean_speed[3]' of quantities[{k_mean3}]", R)
+    bad(lambda s: s["delta_eta"][1]["quantities"].append(dict(s["delta_eta"][1]["quantities"][k_mean3], name=f"region_mean_speed[{n}]")),
+        f"member delta_eta[1].quantities[{len(R['delta_eta'][1]['quantities'])}] is 'region_mean_speed[{n}]' but delta_eta[0] has {n} regions", R)
+    # a mesh file of other regions than the study's: refused naming both
+    bad(drop_last, f"the study has {n - 1} regions (region_peak_speed[0] to [{n - 2}]) but the mesh file {os.path.join(tmp, 'none.h5')} has {n}",
+        R, extra=("--mesh", os.path.join(tmp, "none.h5")))
+
     with open(study, "w") as fp:
         fp.write("{\"format\": ")
     r = bt.run([solve, "--geometry", geo, "--resolution", f"{RES:g}", "--out", os.path.join(tmp, "bad.h5")])
