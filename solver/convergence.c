@@ -393,12 +393,12 @@ PetscErrorCode SweConvergenceCheckRegions(SweConvergence c, PetscInt n, const ch
   if (!c->nregion) PetscFunctionReturn(0);
   PetscCheck(n == c->nregion, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
              "%s: the study has %" PetscInt_FMT " regions (region_peak_speed[0] to [%" PetscInt_FMT "]) but %s has %" PetscInt_FMT
-             ": the study is not of these regions",
+             ": a study of other regions (move it aside and rerun examples/mesh_convergence.py)",
              c->path, c->nregion, c->nregion - 1, what, n);
   for (PetscInt r = 0; r < n; r++)
     PetscCheck(names && names[r] && !strcmp(names[r], c->rname[r]), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
                "%s: region %" PetscInt_FMT " of the study is '%s' (member delta_eta[0].quantities[%d].where) but region %" PetscInt_FMT
-               " of %s is '%s'",
+               " of %s is '%s': a study of other regions (move it aside and rerun examples/mesh_convergence.py)",
                c->path, r, c->rname[r], c->rwhere[r], r, what, names && names[r] ? names[r] : "(unnamed)");
   PetscFunctionReturn(0);
 }
