@@ -165,7 +165,16 @@ static PetscErrorCode ParseRegions(const char path[], const char where[], const 
     PetscCall(PetscCalloc1(n + 1, &c->rwhere));
     PetscCall(PetscCalloc1(c->ndeta * n * nq + 1, &c->rmodel));
   }
-  if (!c->nregion) PetscFunctionReturn(0);
+  if (!c->nregion) {
+    /* a study without regional quantities has them at no delta eta */
+    for (int i = 0; i < nitem; i++) {
+      PetscCall(RegionQuantity(path, where, qs, i, &q, &r));
+      PetscCheck(q < 0, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+                 "%s: member %squantities[%d] is '%s[%" PetscInt_FMT "]' but delta_eta[0] has no regional quantities", path, where, i,
+                 RegionQuantityNames[q], r);
+    }
+    PetscFunctionReturn(0);
+  }
   PetscCall(PetscMalloc1(c->nregion * nq, &at));
   for (PetscInt i = 0; i < c->nregion * nq; i++) at[i] = -1;
   for (int i = 0; i < nitem; i++) {

@@ -216,6 +216,8 @@ with tempfile.TemporaryDirectory() as tmp:
         edit(s)
         with open(study, "w") as fp:
             json.dump(s, fp)
+        if os.path.exists(os.path.join(tmp, "bad.h5")):  # left by a case that failed: each case judged on its own
+            os.remove(os.path.join(tmp, "bad.h5"))
         r = bt.run([solve, "--geometry", geo, "--resolution", f"{RES:g}", "--delta-eta", "0.35", "--out", os.path.join(tmp, "bad.h5"), *extra])
         problems = bt.refusal(r, member)
         bt.expect(not problems and not os.path.exists(os.path.join(tmp, "bad.h5")), f"a study with a bad {member}: refused {problems}")
@@ -263,6 +265,8 @@ with tempfile.TemporaryDirectory() as tmp:
         f"member delta_eta[1].quantities[{len(R['delta_eta'][1]['quantities'])}] repeats 'region_mean_speed[3]' of quantities[{k_mean3}]", R)
     bad(lambda s: s["delta_eta"][1]["quantities"].append(dict(s["delta_eta"][1]["quantities"][k_mean3], name=f"region_mean_speed[{n}]")),
         f"member delta_eta[1].quantities[{len(R['delta_eta'][1]['quantities'])}] is 'region_mean_speed[{n}]' but delta_eta[0] has {n} regions", R)
+    bad(lambda s: s["delta_eta"][1]["quantities"].append(dict(R["delta_eta"][1]["quantities"][k_mean3])),
+        f"member delta_eta[1].quantities[2] is 'region_mean_speed[3]' but delta_eta[0] has no regional quantities")
     # a mesh file of other regions than the study's: refused naming both
     bad(drop_last, f"the study has {n - 1} regions (region_peak_speed[0] to [{n - 2}]) but the mesh file {os.path.join(tmp, 'none.h5')} has {n}",
         R, extra=("--mesh", os.path.join(tmp, "none.h5")))
