@@ -313,11 +313,18 @@ extern const PetscReal BogazEdgeQuadWeights[BOGAZ_EDGE_QUAD_NPOINTS];
 /* writes through it, the ships' current reader and the tests use it.                     */
 /* ------------------------------------------------------------------------------------- */
 #define BOGAZ_SCENARIO_FORMAT         "bogaz-scenario"
-#define BOGAZ_SCENARIO_FORMAT_VERSION 1
+#define BOGAZ_SCENARIO_FORMAT_VERSION 2
+/* The oldest version the reader accepts: version 1 files read as single-layer scenarios. */
+#define BOGAZ_SCENARIO_FORMAT_VERSION_MIN 1
+/* water_column of a two-layer scenario, the one whose groups carry the lower layer. */
+#define BOGAZ_SCENARIO_TWO_LAYER "two-layer"
 
 typedef enum { BOGAZ_SCENARIO_STEADY = 1, BOGAZ_SCENARIO_TRANSIENT = 2 } BogazScenarioKind;
 /* The mesh fields of a scenario or time level: "u", "v" (m/s, nodes), "eta" (m, nodes), "north_going"
-   (1, nodes), "u_edge", "v_edge" (m/s, edge midpoints). */
+   (1, nodes), "u_edge", "v_edge" (m/s, edge midpoints): of the upper layer in a two-layer scenario.
+   A two-layer scenario (version 2) also carries its lower layer, all five or none: "u_lower",
+   "v_lower" (m/s, nodes), "u_lower_edge", "v_lower_edge" (m/s, edge midpoints) and "interface" (m,
+   nodes: the interface elevation zeta, negative below the datum; the bed is at -depth). */
 typedef enum {
   BOGAZ_SCENARIO_U,
   BOGAZ_SCENARIO_V,
@@ -325,8 +332,15 @@ typedef enum {
   BOGAZ_SCENARIO_NORTH_GOING,
   BOGAZ_SCENARIO_U_EDGE,
   BOGAZ_SCENARIO_V_EDGE,
+  BOGAZ_SCENARIO_U_LOWER,
+  BOGAZ_SCENARIO_V_LOWER,
+  BOGAZ_SCENARIO_U_LOWER_EDGE,
+  BOGAZ_SCENARIO_V_LOWER_EDGE,
+  BOGAZ_SCENARIO_INTERFACE,
   BOGAZ_SCENARIO_NFIELD
 } BogazScenarioField;
+/* The first field of the lower layer: fields f >= it are the lower layer's. */
+#define BOGAZ_SCENARIO_LOWER_FIRST BOGAZ_SCENARIO_U_LOWER
 /* Its tables: "station_flux_m3s" (per station), "region_peak_speed_ms", "region_mean_speed_ms",
    "region_north_going_share" (per region). */
 typedef enum {
@@ -348,6 +362,15 @@ typedef struct {
   const char *basis;            /* how delta eta was matched to the study */
 } BogazScenarioMeshError;
 
+/* The two-layer column's parameters (attributes rho_lower_kg_m3, interface_drag_coefficient,
+   interface_linear_drag_ms, interface_depth_north_m, interface_depth_south_m, reduced_gravity_ms2;
+   solver/FORMAT.md "Two-layer scenarios"). */
+typedef struct {
+  PetscReal rho_lower;                                    /* lower-layer density, kg/m^3 (the run's rho is the upper layer's) */
+  PetscReal interface_cf, interface_drag;                 /* tau_i/rho = (c_i |u1 - u2| + r_i)(u1 - u2): c_i (1), r_i (m/s) */
+  PetscReal interface_depth_north, interface_depth_south; /* the open ends' basins' interface depths below z = 0, m */
+} BogazScenarioTwoLayer;
+
 /* The solver's forcing, physics and numerics, written as the attributes of a scenario group. */
 typedef struct {
   PetscReal                     eta_north, eta_south;                     /* prescribed levels at the open ends, m */
@@ -367,6 +390,7 @@ typedef struct {
   const char                   *discretisation, *solver_type;
   PetscInt                      unknowns;
   const BogazScenarioMeshError *mesh_error; /* NULL: not written */
+  const BogazScenarioTwoLayer  *two_layer;  /* water_column "two-layer": its parameters (required); NULL otherwise */
 } BogazScenarioRun;
 
 /* What a scenario group records besides its fields. */
@@ -383,9 +407,10 @@ typedef struct {
 
 /* One steady scenario or transient time level (arrays borrowed). */
 typedef struct {
-  PetscReal          time, delta_eta;              /* transient levels: s, m */
-  PetscReal          wind_speed, wind_from;        /* transient levels: m/s, deg; NaN: not written */
-  const PetscReal   *field[BOGAZ_SCENARIO_NFIELD]; /* NULL: not written (u, v, u_edge, v_edge are required) */
+  PetscReal        time, delta_eta;                /* transient levels: s, m */
+  PetscReal        wind_speed, wind_from;          /* transient levels: m/s, deg; NaN: not written */
+  const PetscReal *field[BOGAZ_SCENARIO_NFIELD];   /* NULL: not written (u, v, u_edge, v_edge are required; the lower
+                                                      layer's five and eta in a two-layer scenario, none of the five in another) */
   PetscInt           nstation, nregion;            /* table lengths; nregion > 0 names the mesh's regions */
   const PetscReal   *table[BOGAZ_SCENARIO_NTABLE]; /* NULL: not written */
   const char *const *station_names;                /* nstation names */
@@ -412,7 +437,8 @@ PetscErrorCode BogazScenarioWriterAddTransient(BogazScenarioWriter w, const char
                                                const BogazScenarioLevel level[]);
 PetscErrorCode BogazScenarioWriterDestroy(BogazScenarioWriter *w);
 
-/* Reading one scenario. Open checks that path is an HDF5 file of this format and version and picks
+/* Reading one scenario. Open checks that path is an HDF5 file of this format, of version
+   BOGAZ_SCENARIO_FORMAT_VERSION_MIN to BOGAZ_SCENARIO_FORMAT_VERSION (others are refused naming the version), and picks
    the scenario by its group name (name != NULL) or by delta_eta_m (within 1e-6 m); errors name the
    file and list the scenarios it has. Not collective (every rank may read). */
 typedef struct _p_BogazScenarioReader *BogazScenarioReader;
@@ -433,8 +459,12 @@ PetscErrorCode BogazScenarioReaderGetDeltaEta(BogazScenarioReader r, PetscInt k,
    attributes, a level without wind). A speed that is negative or not finite, or a direction that is
    not finite, is an error naming the attribute. */
 PetscErrorCode BogazScenarioReaderGetWind(BogazScenarioReader r, PetscInt k, PetscReal *speed, PetscReal *from_deg);
+/* Layers of the scenario: 2 when it is two-layer (its water_column attribute, format version 2),
+   else 1 (every version 1 scenario). */
+PetscErrorCode BogazScenarioReaderGetLayerCount(BogazScenarioReader r, PetscInt *nlayer);
 /* A field of level k on the mesh read from the file (values: nv or ne), checked for its location,
-   length and finite values. A table of level k: *n in, the room in values; out, its length. */
+   length and finite values; a lower-layer field of a single-layer scenario is an error naming it. A table of level k: *n in, the room in values; out,
+   its length. */
 PetscErrorCode BogazScenarioReaderReadField(BogazScenarioReader r, BogazMesh mesh, PetscInt k, BogazScenarioField f, PetscReal values[]);
 PetscErrorCode BogazScenarioReaderReadTable(BogazScenarioReader r, PetscInt k, BogazScenarioTable t, PetscInt *n, PetscReal values[]);
 /* Names of a file's scenarios in the file's order (allocated: free with PetscFree(*names), one block). */

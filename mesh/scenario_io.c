@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Scenario files ("bogaz-scenario" v1, solver/FORMAT.md): the one implementation of the format, written whole or scenario by scenario (atomic, with
-   XDMF), and read. */
+/* Scenario files ("bogaz-scenario" v2, v1 read too; solver/FORMAT.md): the one implementation of the format, written whole or scenario by scenario
+   (atomic, with XDMF), and read. */
 #include "mesh_impl.h"
 #include "bogaz_support.h"
 
@@ -14,10 +14,12 @@
 
 #define SCENARIOS "scenarios"
 
-static const char *const        FieldName[BOGAZ_SCENARIO_NFIELD]     = {"u", "v", "eta", "north_going", "u_edge", "v_edge"};
-static const BogazFieldLocation FieldLocation[BOGAZ_SCENARIO_NFIELD] = {BOGAZ_FIELD_NODE, BOGAZ_FIELD_NODE, BOGAZ_FIELD_NODE,
-                                                                        BOGAZ_FIELD_NODE, BOGAZ_FIELD_EDGE, BOGAZ_FIELD_EDGE};
-static const char *const        FieldUnits[BOGAZ_SCENARIO_NFIELD]    = {"m/s", "m/s", "m", "1", "m/s", "m/s"};
+static const char *const        FieldName[BOGAZ_SCENARIO_NFIELD]     = {"u",       "v",       "eta",          "north_going",  "u_edge",   "v_edge",
+                                                                        "u_lower", "v_lower", "u_lower_edge", "v_lower_edge", "interface"};
+static const BogazFieldLocation FieldLocation[BOGAZ_SCENARIO_NFIELD] = {BOGAZ_FIELD_NODE, BOGAZ_FIELD_NODE, BOGAZ_FIELD_NODE, BOGAZ_FIELD_NODE,
+                                                                        BOGAZ_FIELD_EDGE, BOGAZ_FIELD_EDGE, BOGAZ_FIELD_NODE, BOGAZ_FIELD_NODE,
+                                                                        BOGAZ_FIELD_EDGE, BOGAZ_FIELD_EDGE, BOGAZ_FIELD_NODE};
+static const char *const        FieldUnits[BOGAZ_SCENARIO_NFIELD]    = {"m/s", "m/s", "m", "1", "m/s", "m/s", "m/s", "m/s", "m/s", "m/s", "m"};
 static const char *const        TableName[BOGAZ_SCENARIO_NTABLE]     = {"station_flux_m3s", "region_peak_speed_ms", "region_mean_speed_ms",
                                                                         "region_north_going_share"};
 static const char *const        TableLocation[BOGAZ_SCENARIO_NTABLE] = {"station", "region", "region", "region"};
@@ -29,6 +31,71 @@ static PetscErrorCode LevelName(PetscInt k, char name[], size_t len)
 {
   PetscFunctionBegin;
   PetscCall(PetscSNPrintf(name, len, "t%06" PetscInt_FMT, k));
+  PetscFunctionReturn(0);
+}
+
+/* ------------------------------------------------------------ the two-layer column (version 2) */
+
+/* Layers of a level: 1 without any lower-layer field, 2 with all five (and eta); errors name what is missing. */
+static PetscErrorCode LevelLayers(const BogazScenarioLevel *l, PetscInt *nl)
+{
+  PetscInt have = 0;
+
+  PetscFunctionBegin;
+  for (PetscInt f = BOGAZ_SCENARIO_LOWER_FIRST; f < BOGAZ_SCENARIO_NFIELD; f++) have += l->field[f] ? 1 : 0;
+  for (PetscInt f = BOGAZ_SCENARIO_LOWER_FIRST; f < BOGAZ_SCENARIO_NFIELD && have; f++)
+    PetscCheck(l->field[f], PETSC_COMM_SELF, PETSC_ERR_ARG_NULL,
+               "a two-layer scenario level needs %s too (it has %" PetscInt_FMT " of the lower layer's %d fields)", FieldName[f], have,
+               (int)(BOGAZ_SCENARIO_NFIELD - BOGAZ_SCENARIO_LOWER_FIRST));
+  PetscCheck(!have || l->field[BOGAZ_SCENARIO_ETA], PETSC_COMM_SELF, PETSC_ERR_ARG_NULL,
+             "a two-layer scenario level needs eta (the upper layer spans interface to eta)");
+  *nl = have ? 2 : 1;
+  PetscFunctionReturn(0);
+}
+
+/* Layers of a scenario: every level's must agree with each other and with the run's water column. */
+static PetscErrorCode ScenarioLayers(const BogazScenarioInfo *info, PetscInt nlev, const BogazScenarioLevel lev[], PetscInt *nl)
+{
+  PetscFunctionBegin;
+  *nl = 1;
+  for (PetscInt k = 0; k < nlev; k++) {
+    PetscInt n;
+    PetscCall(LevelLayers(&lev[k], &n));
+    PetscCheck(!k || n == *nl, PETSC_COMM_SELF, PETSC_ERR_ARG_INCOMP, "level %" PetscInt_FMT " has %" PetscInt_FMT " layers, level 0 %" PetscInt_FMT,
+               k, n, *nl);
+    *nl = n;
+  }
+  if (info->run) {
+    PetscBool two = (PetscBool)(info->run->water_column && !strcmp(info->run->water_column, BOGAZ_SCENARIO_TWO_LAYER));
+    PetscCheck(two == (*nl == 2), PETSC_COMM_SELF, PETSC_ERR_ARG_INCOMP, "water column '%s' %s the lower layer's fields",
+               info->run->water_column ? info->run->water_column : "(none)", *nl == 2 ? "with" : "without");
+    PetscCheck(two == (info->run->two_layer != NULL), PETSC_COMM_SELF, PETSC_ERR_ARG_INCOMP,
+               "water column '%s' %s two-layer parameters (run->two_layer): only a two-layer run has them, and needs them",
+               info->run->water_column ? info->run->water_column : "(none)", two ? "without" : "with");
+  }
+  PetscFunctionReturn(0);
+}
+
+/* The two-layer parameters of a run as attributes of g; g' = g (1 - rho1/rho2). */
+static PetscErrorCode WriteTwoLayer(hid_t g, const BogazScenarioRun *r)
+{
+  const BogazScenarioTwoLayer *p = r->two_layer;
+
+  PetscFunctionBegin;
+  PetscCall(BogazH5WriteAttrReal(g, "rho_lower_kg_m3", p->rho_lower));
+  PetscCall(BogazH5WriteAttrReal(g, "reduced_gravity_ms2", r->g * (1 - r->rho / p->rho_lower)));
+  PetscCall(BogazH5WriteAttrReal(g, "interface_drag_coefficient", p->interface_cf));
+  PetscCall(BogazH5WriteAttrReal(g, "interface_linear_drag_ms", p->interface_drag));
+  PetscCall(BogazH5WriteAttrReal(g, "interface_depth_north_m", p->interface_depth_north));
+  PetscCall(BogazH5WriteAttrReal(g, "interface_depth_south_m", p->interface_depth_south));
+  PetscFunctionReturn(0);
+}
+
+/* A scenario's water column when no run records it (fields of another source): "two-layer" marks the lower layer. */
+static PetscErrorCode WriteColumn(hid_t g, const BogazScenarioInfo *info, PetscInt nl)
+{
+  PetscFunctionBegin;
+  if (!info->run && nl == 2) PetscCall(BogazH5WriteAttrString(g, "water_column", BOGAZ_SCENARIO_TWO_LAYER));
   PetscFunctionReturn(0);
 }
 
@@ -131,6 +198,7 @@ static PetscErrorCode WriteRun(hid_t g, const BogazScenarioRun *r)
   PetscCall(BogazH5WriteAttrInt(g, "advection", r->advection ? 1 : 0));
   PetscCall(BogazH5WriteAttrString(g, "water_column", r->water_column));
   PetscCall(BogazH5WriteAttrReal(g, "upper_layer_thickness_m", r->upper_layer_thickness));
+  if (r->two_layer) PetscCall(WriteTwoLayer(g, r));
   PetscCall(BogazH5WriteAttrReal(g, "h_min_m", r->h_min));
   PetscCall(BogazH5WriteAttrReal(g, "rho_air_kg_m3", r->rho_air));
   PetscCall(BogazH5WriteAttrReal(g, "wind_drag_coefficient", r->wind_drag_coefficient));
@@ -196,11 +264,14 @@ static PetscErrorCode CreateGroup(hid_t file, const char name[], hid_t *g)
 
 PetscErrorCode BogazScenarioWriteSteady(hid_t file, BogazMesh mesh, const char name[], const BogazScenarioInfo *info, const BogazScenarioLevel *level)
 {
-  hid_t g;
+  hid_t    g;
+  PetscInt nl;
 
   PetscFunctionBegin;
+  PetscCall(ScenarioLayers(info, 1, level, &nl));
   PetscCall(CreateGroup(file, name, &g));
   PetscCall(WriteInfo(g, BOGAZ_SCENARIO_STEADY, info));
+  PetscCall(WriteColumn(g, info, nl));
   PetscCall(WriteLevel(mesh, g, level));
   H5Gclose(g);
   PetscFunctionReturn(0);
@@ -211,10 +282,13 @@ PetscErrorCode BogazScenarioWriteTransient(hid_t file, BogazMesh mesh, const cha
 {
   hid_t      g;
   PetscReal *times;
+  PetscInt   nl;
 
   PetscFunctionBegin;
+  PetscCall(ScenarioLayers(info, nlevel, level, &nl));
   PetscCall(CreateGroup(file, name, &g));
   PetscCall(WriteInfo(g, BOGAZ_SCENARIO_TRANSIENT, info));
+  PetscCall(WriteColumn(g, info, nl));
   PetscCall(PetscMalloc1(nlevel + 1, &times));
   for (PetscInt k = 0; k < nlevel; k++) {
     const BogazScenarioLevel *l = &level[k];
@@ -248,6 +322,7 @@ struct _p_BogazScenarioWriter {
   PetscInt    nscen, cap;
   char (*scen)[64]; /* names committed so far */
   PetscInt *nlev;   /* their time levels (0: steady) */
+  PetscInt *nlay;   /* their layers (1, or 2: two-layer) */
 };
 
 PetscErrorCode BogazScenarioWriterCreate(MPI_Comm comm, const char path[], BogazMesh mesh, BogazScenarioWriter *w)
@@ -268,7 +343,7 @@ PetscErrorCode BogazScenarioWriterDestroy(BogazScenarioWriter *w)
 {
   PetscFunctionBegin;
   if (!w || !*w) PetscFunctionReturn(0);
-  PetscCall(PetscFree2((*w)->scen, (*w)->nlev));
+  PetscCall(PetscFree3((*w)->scen, (*w)->nlev, (*w)->nlay));
   PetscCall(PetscFree(*w));
   PetscFunctionReturn(0);
 }
@@ -278,8 +353,10 @@ static PetscErrorCode Commit(BogazScenarioWriter w, const char name[], const Bog
                              PetscBool transient)
 {
   PetscErrorCode ierr = 0;
+  PetscInt       nl;
 
   PetscFunctionBegin;
+  PetscCall(ScenarioLayers(info, nlev, lev, &nl));
   for (PetscInt k = 0; k < w->nscen; k++)
     PetscCheck(strcmp(w->scen[k], name), w->comm, PETSC_ERR_ARG_WRONG, "scenario %s is already in %s", name, w->path);
   PetscCheck(strlen(name) < sizeof(w->scen[0]), w->comm, PETSC_ERR_ARG_SIZ, "scenario name %s is longer than %d characters", name,
@@ -327,23 +404,39 @@ static PetscErrorCode Commit(BogazScenarioWriter w, const char name[], const Bog
   }
   if (w->nscen == w->cap) {
     char(*n)[64];
-    PetscInt *l;
+    PetscInt *l, *y;
     w->cap = 2 * w->cap + 8;
-    PetscCall(PetscMalloc2(w->cap, &n, w->cap, &l));
+    PetscCall(PetscMalloc3(w->cap, &n, w->cap, &l, w->cap, &y));
     if (w->nscen) PetscCall(PetscArraycpy(n, w->scen, w->nscen));
     if (w->nscen) PetscCall(PetscArraycpy(l, w->nlev, w->nscen));
-    PetscCall(PetscFree2(w->scen, w->nlev));
+    if (w->nscen) PetscCall(PetscArraycpy(y, w->nlay, w->nscen));
+    PetscCall(PetscFree3(w->scen, w->nlev, w->nlay));
     w->scen = n;
     w->nlev = l;
+    w->nlay = y;
   }
   PetscCall(PetscStrncpy(w->scen[w->nscen], name, sizeof(w->scen[0])));
+  w->nlay[w->nscen]   = nl;
   w->nlev[w->nscen++] = transient ? nlev : 0;
   w->committed        = PETSC_TRUE;
   PetscCallMPI(MPI_Barrier(w->comm));
   PetscFunctionReturn(0);
 }
 
-/* XDMF beside the file: a temporal collection with one grid per steady scenario or transient time level. */
+/* An XDMF vector attribute (u, v, 0) of the node fields fu, fv at where; 1 when written. */
+static int XDMFVelocity(FILE *fp, const char label[], PetscInt nv, const char base[], const char where[], BogazScenarioField fu,
+                        BogazScenarioField fv)
+{
+  return fprintf(fp,
+                 "    <Attribute Name=\"%s\" AttributeType=\"Vector\" Center=\"Node\">\n     <DataItem ItemType=\"Function\" "
+                 "Function=\"JOIN($0, $1, 0*$0)\" Dimensions=\"%" PetscInt_FMT " 3\">\n      <DataItem Dimensions=\"%" PetscInt_FMT
+                 "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:%s/%s</DataItem>\n      <DataItem Dimensions=\"%" PetscInt_FMT
+                 "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:%s/%s</DataItem>\n     </DataItem>\n    </Attribute>\n",
+                 label, nv, nv, base, where, FieldName[fu], nv, base, where, FieldName[fv]) > 0;
+}
+
+/* XDMF beside the file: a temporal collection with one grid per steady scenario or transient time level
+   (a two-layer one also with the lower layer's u, v, interface and velocity vector). */
 static PetscErrorCode WriteXDMF(BogazScenarioWriter w)
 {
   char        xdmf[PETSC_MAX_PATH_LEN], tmp[PETSC_MAX_PATH_LEN];
@@ -382,17 +475,13 @@ static PetscErrorCode WriteXDMF(BogazScenarioWriter w)
       ok &= fprintf(fp, "   <Grid Name=\"%s\" GridType=\"Uniform\">\n    <Time Value=\"%d\"/>\n", label, k++) > 0;
       ok &= BogazXDMFWriteMesh_Private(fp, w->mesh, base, 4);
       for (PetscInt f = 0; f < BOGAZ_SCENARIO_NFIELD; f++)
-        if (FieldLocation[f] == BOGAZ_FIELD_NODE)
+        if (FieldLocation[f] == BOGAZ_FIELD_NODE && (f < BOGAZ_SCENARIO_LOWER_FIRST || w->nlay[s] == 2))
           ok &= fprintf(fp,
                         "    <Attribute Name=\"%s\" AttributeType=\"Scalar\" Center=\"Node\">\n     <DataItem Dimensions=\"%" PetscInt_FMT
                         "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:%s/%s</DataItem>\n    </Attribute>\n",
                         FieldName[f], nv, base, where, FieldName[f]) > 0;
-      ok &= fprintf(fp,
-                    "    <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n     <DataItem ItemType=\"Function\" "
-                    "Function=\"JOIN($0, $1, 0*$0)\" Dimensions=\"%" PetscInt_FMT " 3\">\n      <DataItem Dimensions=\"%" PetscInt_FMT
-                    "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:%s/%s</DataItem>\n      <DataItem Dimensions=\"%" PetscInt_FMT
-                    "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:%s/%s</DataItem>\n     </DataItem>\n    </Attribute>\n",
-                    nv, nv, base, where, FieldName[BOGAZ_SCENARIO_U], nv, base, where, FieldName[BOGAZ_SCENARIO_V]) > 0;
+      ok &= XDMFVelocity(fp, "velocity", nv, base, where, BOGAZ_SCENARIO_U, BOGAZ_SCENARIO_V);
+      if (w->nlay[s] == 2) ok &= XDMFVelocity(fp, "velocity_lower", nv, base, where, BOGAZ_SCENARIO_U_LOWER, BOGAZ_SCENARIO_V_LOWER);
       ok &= fprintf(fp,
                     "    <Attribute Name=\"depth\" AttributeType=\"Scalar\" Center=\"Node\">\n     <DataItem Dimensions=\"%" PetscInt_FMT
                     "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:/mesh/depth</DataItem>\n    </Attribute>\n",
@@ -449,8 +538,8 @@ static PetscErrorCode ReadStringAttr(hid_t obj, const char where[], const char n
   PetscFunctionReturn(0);
 }
 
-/* Open path read-only and check it is a scenario file of this version. */
-static PetscErrorCode OpenFile(MPI_Comm comm, const char path[], hid_t *file)
+/* Open path read-only and check it is a scenario file of a version this reader knows (*version, may be NULL). */
+static PetscErrorCode OpenFile(MPI_Comm comm, const char path[], hid_t *file, PetscInt *version)
 {
   char      buf[128];
   long long iv = 0;
@@ -471,8 +560,11 @@ static PetscErrorCode OpenFile(MPI_Comm comm, const char path[], hid_t *file)
   PetscCheck(a >= 0 && H5Aread(a, H5T_NATIVE_LLONG, &iv) >= 0, comm, PETSC_ERR_FILE_UNEXPECTED,
              "%s: missing or unreadable attribute bogaz_format_version", path);
   H5Aclose(a);
-  PetscCheck((PetscReal)iv == BOGAZ_SCENARIO_FORMAT_VERSION, comm, PETSC_ERR_FILE_UNEXPECTED, "%s: scenario format version %g, this reader knows %d",
-             path, (double)iv, BOGAZ_SCENARIO_FORMAT_VERSION);
+  if (iv < BOGAZ_SCENARIO_FORMAT_VERSION_MIN || iv > BOGAZ_SCENARIO_FORMAT_VERSION) H5Fclose(*file);
+  PetscCheck(iv >= BOGAZ_SCENARIO_FORMAT_VERSION_MIN && iv <= BOGAZ_SCENARIO_FORMAT_VERSION, comm, PETSC_ERR_FILE_UNEXPECTED,
+             "%s: scenario format version %lld, this reader knows versions %d to %d", path, iv, BOGAZ_SCENARIO_FORMAT_VERSION_MIN,
+             BOGAZ_SCENARIO_FORMAT_VERSION);
+  if (version) *version = (PetscInt)iv;
   PetscCheck(H5Lexists(*file, SCENARIOS, H5P_DEFAULT) > 0, comm, PETSC_ERR_FILE_UNEXPECTED, "%s has no /" SCENARIOS " group", path);
   PetscFunctionReturn(0);
 }
@@ -483,7 +575,7 @@ PetscErrorCode BogazScenarioFileGetNames(MPI_Comm comm, const char path[], Petsc
   H5G_info_t info;
 
   PetscFunctionBegin;
-  PetscCall(OpenFile(comm, path, &file));
+  PetscCall(OpenFile(comm, path, &file, NULL));
   sg = H5Gopen2(file, SCENARIOS, H5P_DEFAULT);
   H5Gget_info(sg, &info);
   *n = (PetscInt)info.nlinks;
@@ -499,6 +591,8 @@ struct _p_BogazScenarioReader {
   hid_t             file, group;
   char              path[PETSC_MAX_PATH_LEN], name[128], where[PETSC_MAX_PATH_LEN + 160];
   BogazScenarioKind kind; /* 0 until read */
+  PetscInt          version;
+  PetscInt          nlayer; /* 0 until read */
   PetscInt          nlev;
   PetscReal        *time;
 };
@@ -509,10 +603,11 @@ PetscErrorCode BogazScenarioReaderOpen(MPI_Comm comm, const char path[], const c
   hid_t               file, sg, g = -1;
   H5G_info_t          info;
   char                buf[128], where[PETSC_MAX_PATH_LEN + 160], avail[2048] = "";
+  PetscInt            version;
 
   PetscFunctionBegin;
   PetscCheck(want || !PetscIsInfOrNanReal(delta_eta), comm, PETSC_ERR_ARG_OUTOFRANGE, "requested delta_eta is not a finite number");
-  PetscCall(OpenFile(comm, path, &file));
+  PetscCall(OpenFile(comm, path, &file, &version));
   sg = H5Gopen2(file, SCENARIOS, H5P_DEFAULT);
   H5Gget_info(sg, &info);
   for (hsize_t i = 0; i < info.nlinks; i++) {
@@ -541,9 +636,10 @@ PetscErrorCode BogazScenarioReaderOpen(MPI_Comm comm, const char path[], const c
              (double)delta_eta, info.nlinks ? avail : "none");
 
   PetscCall(PetscNew(&r));
-  r->comm  = comm;
-  r->file  = file;
-  r->group = g;
+  r->comm    = comm;
+  r->file    = file;
+  r->group   = g;
+  r->version = version;
   PetscCall(PetscStrncpy(r->path, path, sizeof(r->path)));
   PetscCall(PetscStrncpy(r->name, buf, sizeof(r->name)));
   PetscCall(PetscSNPrintf(r->where, sizeof(r->where), "%s:/" SCENARIOS "/%s", path, r->name));
@@ -695,13 +791,37 @@ PetscErrorCode BogazScenarioReaderGetWind(BogazScenarioReader r, PetscInt k, Pet
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode BogazScenarioReaderGetLayerCount(BogazScenarioReader r, PetscInt *nlayer)
+{
+  PetscFunctionBegin;
+  if (!r->nlayer) {
+    r->nlayer = 1;
+    if (r->version >= 2 && H5Aexists(r->group, "water_column") > 0) {
+      char col[64];
+      PetscCall(ReadStringAttr(r->group, r->where, "water_column", col, sizeof(col)));
+      if (!strcmp(col, BOGAZ_SCENARIO_TWO_LAYER)) r->nlayer = 2;
+    }
+  }
+  *nlayer = r->nlayer;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode BogazScenarioReaderReadField(BogazScenarioReader r, BogazMesh mesh, PetscInt k, BogazScenarioField f, PetscReal values[])
 {
   char        where[PETSC_MAX_PATH_LEN + 200], lname[16];
-  const char *name = FieldName[f], *want = BogazFieldLocationName_Private(FieldLocation[f]);
+  const char *name, *want;
   hid_t       g, ds;
 
   PetscFunctionBegin;
+  PetscCheck(f >= 0 && f < BOGAZ_SCENARIO_NFIELD, r->comm, PETSC_ERR_ARG_OUTOFRANGE, "scenario field %d does not exist", (int)f);
+  name = FieldName[f];
+  want = BogazFieldLocationName_Private(FieldLocation[f]);
+  if (f >= BOGAZ_SCENARIO_LOWER_FIRST) {
+    PetscInt nl;
+    PetscCall(BogazScenarioReaderGetLayerCount(r, &nl));
+    PetscCheck(nl == 2, r->comm, PETSC_ERR_FILE_UNEXPECTED,
+               "%s is a single-layer scenario (format version %" PetscInt_FMT "): it has no lower-layer field '%s'", r->where, r->version, name);
+  }
   PetscCall(OpenLevel(r, k, &g, where, sizeof(where)));
   PetscCheck(H5Lexists(g, name, H5P_DEFAULT) > 0, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s has no dataset '%s'", where, name);
   ds = H5Dopen2(g, name, H5P_DEFAULT);

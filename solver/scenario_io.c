@@ -10,6 +10,7 @@ typedef struct {
   PetscReal  t, deta, wind, wind_from;
   PetscReal  re, re_width; /* Reynolds number U W / nu of the region where it is largest, and that W */
   PetscReal *f;            /* u, v, eta, north (nv each), u_edge, v_edge (ne each), flux (nst), peak, mean, share (nreg each) */
+  PetscReal *lower;        /* two-layer column: the lower layer's u, v, interface zeta (nv each), u_edge, v_edge (ne each); NULL otherwise */
 } Level;
 
 struct _p_SweScenarioWriter {
@@ -111,6 +112,7 @@ static PetscErrorCode LevelFree(Level *l)
 {
   PetscFunctionBegin;
   PetscCall(PetscFree(l->f));
+  PetscCall(PetscFree(l->lower));
   PetscFunctionReturn(0);
 }
 
@@ -144,11 +146,18 @@ PetscErrorCode SweScenarioWriterDestroy(SweScenarioWriter *w)
 /* Fill a level from the solver's state: fields and derived figures (collective). */
 static PetscErrorCode Capture(SweScenarioWriter w, SweSolver s, Level *l)
 {
-  PetscInt   nv = w->nv, ne = w->ne;
+  PetscInt   nv = w->nv, ne = w->ne, nl;
   PetscReal *f = l->f;
 
   PetscFunctionBegin;
   PetscCall(SweSolverGetFields(s, f, f + nv, f + 2 * nv, f + 4 * nv, f + 4 * nv + ne));
+  PetscCall(SweSolverGetLayerCount(s, &nl));
+  if (nl == 2) {
+    PetscReal *g;
+    if (!l->lower) PetscCall(PetscMalloc1(3 * nv + 2 * ne, &l->lower));
+    g = l->lower;
+    PetscCall(SweSolverGetLowerFields(s, g, g + nv, g + 2 * nv, g + 3 * nv, g + 3 * nv + ne));
+  } else PetscCall(PetscFree(l->lower));
   for (PetscInt k = 0; k < w->nst; k++) PetscCall(SweSolverComputeLineFlux(s, w->sn[k], w->sxy[k], &f[4 * nv + 2 * ne + k]));
   {
     PetscReal *peak = f + 4 * nv + 2 * ne + w->nst, *mean = peak + w->nreg, *share = mean + w->nreg;
@@ -191,10 +200,18 @@ static void LevelView(SweScenarioWriter w, const Level *l, BogazScenarioLevel *v
   v->table[BOGAZ_SCENARIO_REGION_SHARE] = peak + 2 * w->nreg;
   v->reynolds                           = l->re;
   v->reynolds_width                     = l->re_width;
+  if (l->lower) {
+    v->field[BOGAZ_SCENARIO_U_LOWER]      = l->lower;
+    v->field[BOGAZ_SCENARIO_V_LOWER]      = l->lower + nv;
+    v->field[BOGAZ_SCENARIO_INTERFACE]    = l->lower + 2 * nv;
+    v->field[BOGAZ_SCENARIO_U_LOWER_EDGE] = l->lower + 3 * nv;
+    v->field[BOGAZ_SCENARIO_V_LOWER_EDGE] = l->lower + 3 * nv + ne;
+  }
 }
 
-/* The solver's forcing, parameters and numerics as the format records them. */
-static PetscErrorCode RunView(SweSolver s, BogazScenarioRun *r, char solver[], size_t len)
+/* The solver's forcing, parameters and numerics as the format records them (tl: room for the
+   two-layer parameters, pointed to by r->two_layer with the column "two-layer"). */
+static PetscErrorCode RunView(SweSolver s, BogazScenarioRun *r, BogazScenarioTwoLayer *tl, char solver[], size_t len)
 {
   const SweParams *p = &s->par;
   KSP              ksp;
@@ -225,6 +242,14 @@ static PetscErrorCode RunView(SweSolver s, BogazScenarioRun *r, char solver[], s
   r->level_datum           = p->level_datum;
   r->water_column          = p->column;
   r->upper_layer_thickness = p->upper_thickness;
+  if (!strcmp(p->column, BOGAZ_SCENARIO_TWO_LAYER)) {
+    tl->rho_lower             = p->rho_lower;
+    tl->interface_cf          = p->interface_cf;
+    tl->interface_drag        = p->interface_drag;
+    tl->interface_depth_north = p->interface_depth_north;
+    tl->interface_depth_south = p->interface_depth_south;
+    r->two_layer              = tl;
+  }
   r->h_min                 = p->h_min;
   r->rho_air               = p->rho_air;
   r->wind_drag_coefficient = p->wind_cd;
@@ -273,6 +298,7 @@ static PetscErrorCode MeshError(SweScenarioWriter w, PetscReal delta_eta, BogazS
 PetscErrorCode SweScenarioWriterAddSteady(SweScenarioWriter w, SweSolver s, const char name[], PetscReal seconds)
 {
   BogazScenarioRun       run;
+  BogazScenarioTwoLayer  tl;
   BogazScenarioInfo      info;
   BogazScenarioLevel     lev;
   BogazScenarioMeshError err;
@@ -281,7 +307,7 @@ PetscErrorCode SweScenarioWriterAddSteady(SweScenarioWriter w, SweSolver s, cons
 
   PetscFunctionBegin;
   PetscCall(Capture(w, s, &w->last));
-  PetscCall(RunView(s, &run, solver, sizeof(solver)));
+  PetscCall(RunView(s, &run, &tl, solver, sizeof(solver)));
   run.end_north = w->end[0][0] ? w->end[0] : NULL;
   run.end_south = w->end[1][0] ? w->end[1] : NULL;
   PetscCall(MeshError(w, s->eta_north - s->eta_south, &err, basis, sizeof(basis), &have));
@@ -331,13 +357,14 @@ PetscErrorCode SweScenarioWriterAddTimeLevel(SweScenarioWriter w, SweSolver s, P
 
 PetscErrorCode SweScenarioWriterEndTransient(SweScenarioWriter w, PetscReal seconds)
 {
-  BogazScenarioRun    run;
-  BogazScenarioInfo   info;
-  BogazScenarioLevel *lev;
-  char                solver[256];
+  BogazScenarioRun      run;
+  BogazScenarioTwoLayer tl;
+  BogazScenarioInfo     info;
+  BogazScenarioLevel   *lev;
+  char                  solver[256];
 
   PetscFunctionBegin;
-  PetscCall(RunView(w->ts, &run, solver, sizeof(solver)));
+  PetscCall(RunView(w->ts, &run, &tl, solver, sizeof(solver)));
   run.end_north = w->end[0][0] ? w->end[0] : NULL;
   run.end_south = w->end[1][0] ? w->end[1] : NULL;
   PetscCall(PetscMemzero(&info, sizeof(info)));

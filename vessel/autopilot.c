@@ -193,14 +193,14 @@ PetscErrorCode ShipAutopilotCommand(ShipAutopilot ap, BogazCurrent cur, PetscRea
 }
 
 /* ------------------------------------------------------------------ perception of the current */
-/* The midship current as it was tau seconds ago (from the history of the samples). */
+/* The midship current over the ship's draught as it was tau seconds ago (from the history of the samples). */
 static PetscErrorCode DelayedCurrent(ShipAutopilot ap, BogazCurrent cur, const ShipState *st, PetscReal uv[2])
 {
   PetscReal now[2], tq;
   PetscInt  hint = st->hint[1];
 
   PetscFunctionBegin;
-  (void)BogazCurrentSample(cur, st->t, st->x, st->y, &hint, now, NULL);
+  (void)BogazCurrentSampleDraught(cur, st->t, st->x, st->y, ap->ship->model.p.d, &hint, now, NULL); /* what the hull feels */
   if (ap->tau <= 0) {
     uv[0] = now[0];
     uv[1] = now[1];

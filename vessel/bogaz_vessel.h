@@ -27,10 +27,11 @@ typedef struct _p_BogazCurrent *BogazCurrent;
 PetscErrorCode BogazCurrentCreateUniform(MPI_Comm comm, PetscReal ue, PetscReal vn, BogazCurrent *cur);
 /* Change the value of a uniform current (error for a scenario current). */
 PetscErrorCode BogazCurrentSetUniform(BogazCurrent cur, PetscReal ue, PetscReal vn);
-/* Read the scenario of a scenario file (format "bogaz-scenario" v1, through the mesh module's
+/* Read the scenario of a scenario file (format "bogaz-scenario" v1 or v2, through the mesh module's
    BogazScenarioReader) whose delta_eta_m matches
    delta_eta (m) within 1e-6 m: its mesh, u, v (nodes) and u_edge, v_edge (edge midpoints),
-   all time levels of a transient scenario. Fails naming the file and listing the available
+   all time levels of a transient scenario; of a two-layer scenario also the lower layer's u, v,
+   u_edge, v_edge, the surface eta and the interface (the mesh must have its depth). Fails naming the file and listing the available
    delta_eta when none matches. Collective (every rank reads). */
 PetscErrorCode BogazCurrentCreateFromScenario(MPI_Comm comm, const char path[], PetscReal delta_eta, BogazCurrent *cur);
 /* The same, choosing the scenario by its group name under /scenarios (e.g. "event_orkoz" for a
@@ -62,8 +63,21 @@ PetscErrorCode BogazCurrentSetUniformWind(BogazCurrent cur, PetscReal speed, Pet
    velocity uv (east, north, m/s) by P2 interpolation from the nodal and edge-midpoint values
    as the solver discretises it, linear in time; optional duv = (du/dt, dv/dt, du/dx, du/dy,
    dv/dx, dv/dy) in s^-1 and (m/s)/s. *hint is a triangle index (-1 if unknown) updated to the
-   triangle found. Returns 0 in the water, -1 outside it (uv, duv set to 0). Pure. */
+   triangle found. Returns 0 in the water, -1 outside it (uv, duv set to 0). Pure. Of a two-layer
+   scenario: the upper layer's, the surface current (BogazCurrentSampleDraught for a hull). */
 int BogazCurrentSample(BogazCurrent cur, PetscReal t, PetscReal x, PetscReal y, PetscInt *hint, PetscReal uv[2], PetscReal duv[6]);
+/* Layers of the current: 2 for a two-layer scenario, else 1. Not collective. */
+PetscErrorCode BogazCurrentGetLayerCount(BogazCurrent cur, PetscInt *nlayer);
+/* The current a hull of draught T (m) feels: the mean of the velocity over the depth [eta - T, eta]
+   by layer (vessel/README.md "The current a ship feels"). With eta, the interface zeta and the
+   depth h at (x, y) (eta, zeta P1 from the scenario, h P1 from /mesh/depth), the upper layer spans
+   [zeta, eta] (H1 = max(eta - zeta, 0)), the lower one [-h, zeta] (H2 = max(zeta + h, 0)):
+   uv = u1 if T <= H1, else (H1 u1 + min(T - H1, H2) u2) / min(T, H1 + H2). duv as for
+   BogazCurrentSample, of that mean: the layers' and the thicknesses' rates together. A
+   single-layer or uniform current, or T <= 0, gives BogazCurrentSample's values exactly.
+   Returns 0 in the water, -1 outside it. Pure. */
+int BogazCurrentSampleDraught(BogazCurrent cur, PetscReal t, PetscReal x, PetscReal y, PetscReal draught, PetscInt *hint, PetscReal uv[2],
+                              PetscReal duv[6]);
 /* Still-water depth (m, P1 from /mesh/depth) at (x, y): +inf for a uniform current or a mesh
    without depth, -1 outside the water. Pure. */
 PetscReal BogazCurrentDepth(BogazCurrent cur, PetscReal x, PetscReal y, PetscInt *hint);

@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Current fields for ships: uniform currents and scenario files of the solver (P2 in space, linear in time). */
+/* Current fields for ships: uniform currents and scenario files of the solver (P2 in space, linear in time; two-layer ones averaged over a draught).
+ */
 #include "vessel_impl.h"
 #include "bogaz_support.h"
 
@@ -50,6 +51,12 @@ PetscErrorCode BogazCurrentDestroy(BogazCurrent *cur)
     PetscCall(PetscFree(c->ve[k]));
   }
   PetscCall(PetscFree4(c->u, c->v, c->ue, c->ve));
+  for (PetscInt k = 0; k < c->nlev && c->nlayer == 2; k++) {
+    PetscCall(PetscFree4(c->u2[k], c->v2[k], c->ue2[k], c->ve2[k]));
+    PetscCall(PetscFree2(c->eta[k], c->zeta[k]));
+  }
+  PetscCall(PetscFree4(c->u2, c->v2, c->ue2, c->ve2));
+  PetscCall(PetscFree2(c->eta, c->zeta));
   PetscCall(PetscFree2(c->time, c->deta));
   PetscCall(PetscFree2(c->wind, c->wind_from));
   PetscCall(BogazLocatorDestroy(&c->loc));
@@ -113,6 +120,24 @@ static PetscErrorCode CreateFromScenario(MPI_Comm comm, const char path[], const
   PetscCall(PetscArraycpy(c->time, time, c->nlev));
   PetscCall(PetscCalloc4(c->nlev, &c->u, c->nlev, &c->v, c->nlev, &c->ue, c->nlev, &c->ve));
   PetscCall(PetscMalloc2(c->nlev, &c->wind, c->nlev, &c->wind_from));
+  PetscCall(BogazScenarioReaderGetLayerCount(r, &c->nlayer));
+  if (c->nlayer == 2) {
+    /* the lower layer, its interface and the surface: the layers' spans over the draught */
+    PetscCheck(c->depth, comm, PETSC_ERR_FILE_UNEXPECTED,
+               "%s: two-layer scenario %s on a mesh without depth (the lower layer spans bed to interface)", path, name);
+    PetscCall(PetscCalloc4(c->nlev, &c->u2, c->nlev, &c->v2, c->nlev, &c->ue2, c->nlev, &c->ve2));
+    PetscCall(PetscCalloc2(c->nlev, &c->eta, c->nlev, &c->zeta));
+    for (PetscInt k = 0; k < c->nlev; k++) {
+      PetscCall(PetscMalloc4(c->nv, &c->u2[k], c->nv, &c->v2[k], c->ne, &c->ue2[k], c->ne, &c->ve2[k]));
+      PetscCall(PetscMalloc2(c->nv, &c->eta[k], c->nv, &c->zeta[k]));
+      PetscCall(BogazScenarioReaderReadField(r, c->mesh, k, BOGAZ_SCENARIO_U_LOWER, c->u2[k]));
+      PetscCall(BogazScenarioReaderReadField(r, c->mesh, k, BOGAZ_SCENARIO_V_LOWER, c->v2[k]));
+      PetscCall(BogazScenarioReaderReadField(r, c->mesh, k, BOGAZ_SCENARIO_U_LOWER_EDGE, c->ue2[k]));
+      PetscCall(BogazScenarioReaderReadField(r, c->mesh, k, BOGAZ_SCENARIO_V_LOWER_EDGE, c->ve2[k]));
+      PetscCall(BogazScenarioReaderReadField(r, c->mesh, k, BOGAZ_SCENARIO_ETA, c->eta[k]));
+      PetscCall(BogazScenarioReaderReadField(r, c->mesh, k, BOGAZ_SCENARIO_INTERFACE, c->zeta[k]));
+    }
+  }
   for (PetscInt k = 0; k < c->nlev; k++) {
     PetscReal w, f;
     PetscCall(BogazScenarioReaderGetDeltaEta(r, k, &c->deta[k]));
@@ -130,7 +155,8 @@ static PetscErrorCode CreateFromScenario(MPI_Comm comm, const char path[], const
     PetscCall(BogazScenarioReaderReadField(r, c->mesh, k, BOGAZ_SCENARIO_V_EDGE, c->ve[k]));
   }
   PetscCall(BogazScenarioReaderDestroy(&r));
-  PetscCall(PetscInfo(NULL, "scenario %s (%s, %" PetscInt_FMT " levels) from %s\n", c->name, c->kind == 1 ? "steady" : "transient", c->nlev, path));
+  PetscCall(PetscInfo(NULL, "scenario %s (%s, %" PetscInt_FMT " levels, %" PetscInt_FMT " layers) from %s\n", c->name,
+                      c->kind == 1 ? "steady" : "transient", c->nlev, c->nlayer, path));
   *cur = c;
   PetscFunctionReturn(0);
 }
@@ -147,6 +173,13 @@ PetscErrorCode BogazCurrentCreateFromScenarioName(MPI_Comm comm, const char path
   PetscFunctionBegin;
   PetscCheck(name && name[0], comm, PETSC_ERR_ARG_NULL, "empty scenario name");
   PetscCall(CreateFromScenario(comm, path, name, NAN, cur));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazCurrentGetLayerCount(BogazCurrent c, PetscInt *nlayer)
+{
+  PetscFunctionBegin;
+  *nlayer = c->kind == 0 ? 1 : c->nlayer;
   PetscFunctionReturn(0);
 }
 
@@ -281,6 +314,130 @@ int BogazCurrentSample(BogazCurrent c, PetscReal t, PetscReal x, PetscReal y, Pe
       duv[0] = duv[1] = 0;
       duv[2] = gua[0], duv[3] = gua[1], duv[4] = gva[0], duv[5] = gva[1];
     }
+  }
+  return 0;
+}
+
+/* A value with its rates (d/dt, d/dx, d/dy). */
+typedef struct {
+  PetscReal f, d[3];
+} Jet;
+
+/* One field at the sample's triangle (vertices v, edges e, barycentric b, their gradients gb) and
+   time (level k, weight w to level k + 1 at rate 1/dt; two: whether there is a level k + 1): P2
+   from node values fn and edge values fe, P1 from fn alone (fe NULL). */
+static Jet FieldJet(const PetscInt *v, const PetscInt *e, const PetscReal b[3], const PetscReal gb[6], PetscInt k, PetscReal w, PetscReal rate,
+                    int two, PetscReal *const *fn, PetscReal *const *fe)
+{
+  Jet       j;
+  PetscReal val[2], grad[2][2];
+
+  for (int l = 0; l < 1 + two; l++) {
+    const PetscReal *n = fn[k + l];
+    if (fe) P2(v, e, b, gb, n, fe[k + l], &val[l], grad[l]);
+    else {
+      val[l]     = b[0] * n[v[0]] + b[1] * n[v[1]] + b[2] * n[v[2]];
+      grad[l][0] = n[v[0]] * gb[0] + n[v[1]] * gb[2] + n[v[2]] * gb[4];
+      grad[l][1] = n[v[0]] * gb[1] + n[v[1]] * gb[3] + n[v[2]] * gb[5];
+    }
+  }
+  if (two) {
+    j.f    = (1 - w) * val[0] + w * val[1];
+    j.d[0] = rate * (val[1] - val[0]);
+    j.d[1] = (1 - w) * grad[0][0] + w * grad[1][0];
+    j.d[2] = (1 - w) * grad[0][1] + w * grad[1][1];
+  } else {
+    j.f    = val[0];
+    j.d[0] = 0;
+    j.d[1] = grad[0][0];
+    j.d[2] = grad[0][1];
+  }
+  return j;
+}
+
+int BogazCurrentSampleDraught(BogazCurrent c, PetscReal t, PetscReal x, PetscReal y, PetscReal draught, PetscInt *hint, PetscReal uv[2],
+                              PetscReal duv[6])
+{
+  PetscReal       b[3], gb[6], w = 0, rate = 0, H1, H2, T = draught;
+  PetscInt        tri, k = 0;
+  int             two = 0;
+  const PetscInt *v, *e;
+  Jet             u1[2], u2[2], eta, zeta, dep, h1, h2, m[2];
+
+  /* a single-layer or uniform current, or no hull below the surface: the surface current */
+  if (c->kind == 0 || c->nlayer != 2 || !(draught > 0)) return BogazCurrentSample(c, t, x, y, hint, uv, duv);
+  tri = BogazLocatorFind(c->loc, x, y, hint ? *hint : -1, b);
+  if (tri < 0) {
+    uv[0] = uv[1] = 0;
+    if (duv)
+      for (int i = 0; i < 6; i++) duv[i] = 0;
+    return -1;
+  }
+  if (hint) *hint = tri;
+  v = &c->tri[3 * tri];
+  e = &c->tedge[3 * tri];
+  {
+    const PetscReal *p0 = &c->xy[2 * v[0]], *p1 = &c->xy[2 * v[1]], *p2 = &c->xy[2 * v[2]];
+    PetscReal        a2 = (p1[0] - p0[0]) * (p2[1] - p0[1]) - (p1[1] - p0[1]) * (p2[0] - p0[0]);
+    gb[0] = (p1[1] - p2[1]) / a2, gb[1] = (p2[0] - p1[0]) / a2;
+    gb[2] = (p2[1] - p0[1]) / a2, gb[3] = (p0[0] - p2[0]) / a2;
+    gb[4] = (p0[1] - p1[1]) / a2, gb[5] = (p1[0] - p0[0]) / a2;
+  }
+  if (c->kind == 2 && c->nlev > 1) {
+    two = 1;
+    t += c->tshift;
+    if (t <= c->time[0]) k = 0, w = 0;
+    else if (t >= c->time[c->nlev - 1]) k = c->nlev - 2, w = 1;
+    else {
+      PetscInt lo = 0, hi = c->nlev - 1;
+      while (hi - lo > 1) {
+        PetscInt mid = (lo + hi) / 2;
+        if (c->time[mid] <= t) lo = mid;
+        else hi = mid;
+      }
+      k    = lo;
+      w    = (t - c->time[k]) / (c->time[k + 1] - c->time[k]);
+      rate = 1 / (c->time[k + 1] - c->time[k]);
+    }
+  }
+  u1[0] = FieldJet(v, e, b, gb, k, w, rate, two, c->u, c->ue);
+  u1[1] = FieldJet(v, e, b, gb, k, w, rate, two, c->v, c->ve);
+  u2[0] = FieldJet(v, e, b, gb, k, w, rate, two, c->u2, c->ue2);
+  u2[1] = FieldJet(v, e, b, gb, k, w, rate, two, c->v2, c->ve2);
+  eta   = FieldJet(v, e, b, gb, k, w, rate, two, c->eta, NULL);
+  zeta  = FieldJet(v, e, b, gb, k, w, rate, two, c->zeta, NULL);
+  {
+    PetscReal *const dd[1] = {(PetscReal *)c->depth};
+    dep                    = FieldJet(v, e, b, gb, 0, 0, 0, 0, dd, NULL);
+  }
+  /* the layers' spans: upper [zeta, eta], lower [-h, zeta], each at least 0 */
+  H1 = PetscMax(eta.f - zeta.f, 0);
+  H2 = PetscMax(zeta.f + dep.f, 0);
+  for (int i = 0; i < 3; i++) {
+    h1.d[i] = eta.f - zeta.f > 0 ? eta.d[i] - zeta.d[i] : 0;
+    h2.d[i] = zeta.f + dep.f > 0 ? zeta.d[i] + dep.d[i] : 0;
+  }
+  if (T <= H1 || H1 + H2 <= 0) m[0] = u1[0], m[1] = u1[1]; /* the hull within the upper layer */
+  else if (T <= H1 + H2) {
+    /* mean over [eta - T, eta]: (H1 u1 + (T - H1) u2) / T; its rate u2' + (H1 (u1' - u2') + H1' (u1 - u2)) / T */
+    for (int q = 0; q < 2; q++) {
+      m[q].f = (H1 * u1[q].f + (T - H1) * u2[q].f) / T;
+      for (int i = 0; i < 3; i++) m[q].d[i] = u2[q].d[i] + (H1 * (u1[q].d[i] - u2[q].d[i]) + h1.d[i] * (u1[q].f - u2[q].f)) / T;
+    }
+  } else {
+    /* the hull reaches the bed: the mean over the whole column, (H1 u1 + H2 u2) / (H1 + H2) */
+    PetscReal Hs = H1 + H2;
+    for (int q = 0; q < 2; q++) {
+      m[q].f = (H1 * u1[q].f + H2 * u2[q].f) / Hs;
+      for (int i = 0; i < 3; i++) m[q].d[i] = (H1 * u1[q].d[i] + H2 * u2[q].d[i] + (u1[q].f - m[q].f) * h1.d[i] + (u2[q].f - m[q].f) * h2.d[i]) / Hs;
+    }
+  }
+  uv[0] = m[0].f;
+  uv[1] = m[1].f;
+  if (duv) {
+    duv[0] = m[0].d[0], duv[1] = m[1].d[0];
+    duv[2] = m[0].d[1], duv[3] = m[0].d[2];
+    duv[4] = m[1].d[1], duv[5] = m[1].d[2];
   }
   return 0;
 }

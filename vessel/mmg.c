@@ -180,7 +180,8 @@ void ShipSampleCurrent_Private(const ShipModel *M, BogazCurrent cur, PetscReal t
     cs->outside = 0;
     return;
   }
-  cs->outside = BogazCurrentSample(cur, t, y[0], y[1], &hint[1], uv, duv) ? 1 : 0;
+  /* the current over the hull's draught (by layer in a two-layer scenario) */
+  cs->outside = BogazCurrentSampleDraught(cur, t, y[0], y[1], M->p.d, &hint[1], uv, duv) ? 1 : 0;
   if (M->windage) uv[0] += M->drift[0], uv[1] += M->drift[1];
   ToBody(sp, cp, uv[0], uv[1], &cs->uc, &cs->vc);
   /* rate of the current along the path, then its body-frame rate */
@@ -195,9 +196,9 @@ void ShipSampleCurrent_Private(const ShipModel *M, BogazCurrent cur, PetscReal t
     /* bow and stern samples: Simpson mean of the current along the hull, and the relative yaw
        rate r_c = d v_c / d x_body of a sheared current */
     PetscReal h = 0.5 * M->p.L, ub[2], us[2], bx, by, sx, sy;
-    if (BogazCurrentSample(cur, t, y[0] + h * sp, y[1] + h * cp, &hint[0], ub, NULL)) ub[0] = uv[0], ub[1] = uv[1];
+    if (BogazCurrentSampleDraught(cur, t, y[0] + h * sp, y[1] + h * cp, M->p.d, &hint[0], ub, NULL)) ub[0] = uv[0], ub[1] = uv[1];
     else if (M->windage) ub[0] += M->drift[0], ub[1] += M->drift[1];
-    if (BogazCurrentSample(cur, t, y[0] - h * sp, y[1] - h * cp, &hint[2], us, NULL)) us[0] = uv[0], us[1] = uv[1];
+    if (BogazCurrentSampleDraught(cur, t, y[0] - h * sp, y[1] - h * cp, M->p.d, &hint[2], us, NULL)) us[0] = uv[0], us[1] = uv[1];
     else if (M->windage) us[0] += M->drift[0], us[1] += M->drift[1];
     ToBody(sp, cp, ub[0], ub[1], &bx, &by);
     ToBody(sp, cp, us[0], us[1], &sx, &sy);

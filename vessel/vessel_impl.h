@@ -106,12 +106,15 @@ struct _p_BogazCurrent {
   BogazMesh        mesh;
   BogazLocator     loc;
   PetscInt         nv, ne, nt, nlev;
-  PetscReal       *time;               /* nlev */
-  PetscReal       *deta;               /* nlev: delta eta of each level, m */
-  PetscReal        tshift;             /* added to every sampling time (BogazCurrentSetTimeShift) */
-  PetscReal      **u, **v, **ue, **ve; /* per level: node (nv) and edge (ne) values */
-  PetscReal       *wind, *wind_from;   /* nlev: wind at 10 m (m/s) and the direction it blows from (rad); uniform: [0] */
-  PetscReal        uniform_wind[2];    /* the wind of a uniform current (m/s, rad from) */
+  PetscReal       *time;                   /* nlev */
+  PetscReal       *deta;                   /* nlev: delta eta of each level, m */
+  PetscReal        tshift;                 /* added to every sampling time (BogazCurrentSetTimeShift) */
+  PetscReal      **u, **v, **ue, **ve;     /* per level: node (nv) and edge (ne) values (the upper layer's in a two-layer scenario) */
+  PetscInt         nlayer;                 /* 1, or 2: a two-layer scenario, with the fields below */
+  PetscReal      **u2, **v2, **ue2, **ve2; /* per level: the lower layer's node (nv) and edge (ne) values */
+  PetscReal      **eta, **zeta;            /* per level: surface and interface elevations, m (nv, P1) */
+  PetscReal       *wind, *wind_from;       /* nlev: wind at 10 m (m/s) and the direction it blows from (rad); uniform: [0] */
+  PetscReal        uniform_wind[2];        /* the wind of a uniform current (m/s, rad from) */
   const PetscReal *depth;
   const PetscReal *xy;
   const PetscInt  *tri, *tedge;
@@ -150,7 +153,7 @@ struct _p_ShipAutopilot {
   PetscReal          epsilon, tau, lookahead;
   PetscInt           newton_max_it;
   ShipAutopilotStats stats;
-  /* history of the current sampled at midship, for the perception delay */
+  /* history of the current sampled at midship (over her draught), for the perception delay */
   PetscInt   nhist, hcap, hstart;
   PetscReal *hist; /* 3 per entry: t, ue, vn */
   PetscInt   seg;  /* route segment hint */
