@@ -5,6 +5,10 @@ foreach t : ['test_model', 'test_scenario', 'test_autopilot', 'test_autopilot_op
   exe = executable(t, t + '.c', 'scenario_analytic.c', dependencies : bogaz_vessel_dep, include_directories : test_inc)
   test(t, exe, suite : ['vessel', 'unit'], workdir : meson.current_build_dir(), timeout : 120)
 endforeach
+# the current a hull feels in a two-layer scenario: the mean over her draught by layer, its rates, dead ships drifting with it
+test_two_layer_current = executable('test_two_layer_current', 'test_two_layer_current.c', dependencies : bogaz_vessel_dep,
+  include_directories : test_inc)
+test('test_two_layer_current', test_two_layer_current, suite : ['vessel', 'unit'], workdir : meson.current_build_dir(), timeout : 120)
 # lane keeping through the whole strait, in the analytic field and in a swe-solve scenario it makes;
 # like check_cli it runs whole tools, so neither is in the unit suite (rerun by CI under the sanitizers)
 test_transit = executable('test_transit', 'test_transit.c', 'scenario_analytic.c', dependencies : bogaz_vessel_dep,
