@@ -1,9 +1,14 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Two-layer column: the Jacobian against central differences, and a manufactured solution's orders (P2 velocity 3, P1 eta and zeta 2). */
+/* Two-layer column: the Jacobian against central differences, a manufactured solution's orders (P2 velocity 3, P1 eta and zeta 2), and its
+   scenario file (the lower layer captured and read back exactly). */
 #include "bogaz_test.h"
 #include "swe_test.h"
 #include "solver_impl.h"
 
+#include "bogaz_support.h"
+
+#include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 static PetscReal SlopedDepth(PetscReal x, PetscReal y, void *ctx)
@@ -198,10 +203,87 @@ static PetscErrorCode MMS(void)
   PetscFunctionReturn(0);
 }
 
+/* The solver's scenario writer captures the lower layer of a two-layer solve (steady and transient
+   levels) with the two-layer parameters: read back through the format's reader, equal to the state. */
+static PetscErrorCode ScenarioFile(void)
+{
+  const char       *path  = "two-layer-scenario.h5";
+  const PetscReal   cl[4] = {ML, 0, 0, 0};
+  BogazMesh         mesh, m;
+  SweSolver         s;
+  SweScenarioWriter w;
+  const SweParams  *par;
+  PetscBool         conv;
+  PetscInt          nv, ne, nl, nlev;
+  PetscReal        *f[5], *g;
+
+  PetscFunctionBegin;
+  PetscCall(ChannelMeshJitter(ML, MW, 6, 3, NULL, LinearDepth, NULL, 0.3, &mesh));
+  PetscCall(BogazMeshGetSizes(mesh, &nv, NULL, NULL));
+  PetscCall(BogazMeshGetEdges(mesh, &ne, NULL, NULL));
+  PetscCall(SweSolverCreate(PETSC_COMM_WORLD, mesh, &s));
+  PetscCall(SweSolverSetColumn(s, "two-layer", 8));
+  PetscCall(SweSolverSetFromOptions(s));
+  PetscCall(SweSolverSetExactTwoLayer(s, Exact2, NULL));
+  PetscCall(SweSolverSolveSteady(s, SWE_GUESS_LINEAR, &conv));
+  EXPECT(conv, "two-layer solve for the scenario file did not converge");
+  PetscCall(SweSolverGetParams(s, &par));
+  for (PetscInt k = 0; k < 5; k++) PetscCall(PetscMalloc1(k < 3 ? nv : ne, &f[k]));
+  PetscCall(PetscMalloc1(ne, &g));
+  PetscCall(SweSolverGetLowerFields(s, f[0], f[1], f[2], f[3], f[4]));
+  remove(path);
+  PetscCall(SweScenarioWriterCreate(PETSC_COMM_WORLD, path, mesh, 0, NULL, 2, cl, &w));
+  PetscCall(SweScenarioWriterAddSteady(w, s, "deta_+0.000", 1));
+  PetscCall(SweScenarioWriterBeginTransient(w, s, "event_two", NULL));
+  PetscCall(SweScenarioWriterAddTimeLevel(w, s, 0));
+  PetscCall(SweScenarioWriterAddTimeLevel(w, s, 60));
+  PetscCall(SweScenarioWriterEndTransient(w, 1));
+  PetscCall(SweScenarioWriterDestroy(&w));
+  for (PetscInt sc = 0; sc < 2; sc++) {
+    const BogazScenarioField fld[5] = {BOGAZ_SCENARIO_U_LOWER, BOGAZ_SCENARIO_V_LOWER, BOGAZ_SCENARIO_INTERFACE, BOGAZ_SCENARIO_U_LOWER_EDGE,
+                                       BOGAZ_SCENARIO_V_LOWER_EDGE};
+    BogazScenarioReader      r;
+    PetscCall(BogazScenarioReaderOpen(PETSC_COMM_WORLD, path, sc ? "event_two" : "deta_+0.000", NAN, &r));
+    PetscCall(BogazScenarioReaderReadMesh(r, &m));
+    PetscCall(BogazScenarioReaderGetLayerCount(r, &nl));
+    PetscCall(BogazScenarioReaderGetLevels(r, NULL, &nlev, NULL));
+    EXPECT(nl == 2 && nlev == (sc ? 2 : 1), "scenario %" PetscInt_FMT ": %" PetscInt_FMT " layers, %" PetscInt_FMT " levels", sc, nl, nlev);
+    for (PetscInt k = 0; k < nlev; k++)
+      for (PetscInt q = 0; q < 5; q++) {
+        PetscBool same = PETSC_TRUE;
+        PetscCall(BogazScenarioReaderReadField(r, m, k, fld[q], g));
+        for (PetscInt i = 0; i < (q < 3 ? nv : ne); i++) same = (PetscBool)(same && g[i] == f[q][i]);
+        EXPECT(same, "scenario %" PetscInt_FMT " level %" PetscInt_FMT ": lower-layer field %" PetscInt_FMT " is not the solver's", sc, k, q);
+      }
+    PetscCall(BogazScenarioReaderDestroy(&r));
+    PetscCall(BogazMeshDestroy(&m));
+  }
+  {
+    hid_t     file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT), grp = H5Gopen2(file, "scenarios/deta_+0.000", H5P_DEFAULT);
+    PetscReal rho2, di;
+    PetscCall(BogazH5ReadAttrReal(grp, path, "rho_lower_kg_m3", &rho2));
+    PetscCall(BogazH5ReadAttrReal(grp, path, "interface_depth_south_m", &di));
+    EXPECT(rho2 == par->rho_lower && di == par->interface_depth_south, "two-layer parameters written as %g kg/m^3, %g m, the solver's %g, %g",
+           (double)rho2, (double)di, (double)par->rho_lower, (double)par->interface_depth_south);
+    H5Gclose(grp);
+    H5Fclose(file);
+  }
+  PetscCall(PetscPrintf(
+    PETSC_COMM_WORLD,
+    "two-layer scenario file: the lower layer of a steady scenario and two time levels read back equal to the state (%" PetscInt_FMT " nodes)\n",
+    nv));
+  for (PetscInt k = 0; k < 5; k++) PetscCall(PetscFree(f[k]));
+  PetscCall(PetscFree(g));
+  PetscCall(SweSolverDestroy(&s));
+  PetscCall(BogazMeshDestroy(&mesh));
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode Run(void)
 {
   PetscFunctionBegin;
   PetscCall(CheckJacobian());
+  PetscCall(ScenarioFile());
   PetscCall(MMS());
   PetscFunctionReturn(0);
 }
