@@ -5,6 +5,13 @@ import os
 import sys
 
 
+# The scenario-file versions these readers know (solver/FORMAT.md): version 1 files are single-layer;
+# version 2 adds the lower layer of two-layer scenarios (u_lower, v_lower, u_lower_edge, v_lower_edge,
+# interface) beside the upper layer's fields, which keep their names.
+SCENARIO_VERSIONS = (1, 2)
+TWO_LAYER = "two-layer"
+
+
 def fail(tool, msg):
     print(f"{tool}: error: {msg}", file=sys.stderr)
     sys.exit(2)
@@ -39,7 +46,24 @@ def open_scenario(tool, path):
     if text(f.attrs.get("bogaz_format", "")) != "bogaz-scenario":
         f.close()
         fail(tool, f"{path} is not a bogaz scenario file (bogaz_format attribute)")
+    version = f.attrs.get("bogaz_format_version")
+    try:
+        version = int(version)
+    except (TypeError, ValueError):
+        f.close()
+        fail(tool, f"{path}: missing or unreadable attribute bogaz_format_version")
+    if version not in SCENARIO_VERSIONS:
+        f.close()
+        fail(tool, f"{path}: scenario format version {version}, this reader knows versions "
+                   f"{', '.join(str(v) for v in SCENARIO_VERSIONS)}")
     return f
+
+
+def scenario_layers(f, group):
+    """Layers of a scenario group of an open scenario file: 2 for a two-layer one (version 2), else 1."""
+    if int(f.attrs.get("bogaz_format_version", 1)) < 2:
+        return 1
+    return 2 if text(group.attrs.get("water_column", "")) == TWO_LAYER else 1
 
 
 def read_scenario(tool, path, delta_eta=None, name=None, time=None):
@@ -62,6 +86,7 @@ def read_scenario(tool, path, delta_eta=None, name=None, time=None):
         elif name not in groups:
             fail(tool, f"{path} has no scenario '{name}'")
         g = groups[name]
+        layers = scenario_layers(f, g)
         kind = text(g.attrs.get("kind", "steady"))
         if kind == "transient":
             if time is None:
@@ -82,6 +107,7 @@ def read_scenario(tool, path, delta_eta=None, name=None, time=None):
         sc["attrs"] = {k: g.attrs[k] for k in g.attrs}
         sc["name"] = name
         sc["kind"] = kind
+        sc["layers"] = layers  # 2: the lower layer's datasets (u_lower, v_lower, interface ...) are in sc too
     n = len(mesh["nodes"])
     for k in ("u", "v"):
         if k not in sc or sc[k].shape != (n,):
@@ -119,8 +145,7 @@ def read_event(tool, path, name=None):
 
 
 def scenario_list(tool, path):
-    _, h5py, _ = modules(tool)
-    with h5py.File(path, "r") as f:
+    with open_scenario(tool, path) as f:
         return sorted((float(f["scenarios"][g].attrs["delta_eta_m"]), g) for g in f["scenarios"])
 
 

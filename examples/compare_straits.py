@@ -99,7 +99,7 @@ def currents(np, h5py, path):
     if not os.path.exists(path):
         bf.fail(TOOL, f"{path} does not exist (the strait's demo scenario file)")
     rows = []
-    with h5py.File(path, "r") as f:
+    with bf.open_scenario(TOOL, path) as f:
         for g in f["scenarios"].values():
             if "station_flux_m3s" not in g or "region_peak_speed_ms" not in g or g.attrs.get("kind", b"steady") not in (b"steady", "steady"):
                 continue

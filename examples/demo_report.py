@@ -24,7 +24,7 @@ def main():
     ap.add_argument("--low-delta-eta", type=float, default=-0.20,
                     help="delta eta of the low-state current figure, m (default -0.20)")
     args = ap.parse_args()
-    np, h5py, _ = bf.modules(TOOL)
+    np, _, _ = bf.modules(TOOL)
     d = args.folder
     if not os.path.isdir(d):
         bf.fail(TOOL, f"{d} is not a folder (the demo's output folder)")
@@ -41,7 +41,7 @@ def main():
     mean, low = f"{args.mean_delta_eta:+.2f}", f"{args.low_delta_eta:+.2f}"
     bf.read_scenario(TOOL, scen, args.mean_delta_eta)  # a readable scenario file with the mean state, or a clear error
     lines = [f"# bogaz demo: the {name.split(' (')[0]}", ""]
-    with h5py.File(scen, "r") as f:
+    with bf.open_scenario(TOOL, scen) as f:
         m = f["mesh"]
         lines += [f"Mesh: {len(m['nodes'])} nodes, {len(m['triangles'])} triangles ({bf.text(m.attrs['crs'])}); "
                   "depth from the analytic depth model (not surveyed bathymetry).", "",

@@ -182,7 +182,7 @@ PetscErrorCode SweSolverSolveTransient(SweSolver s, const SweEvent *ev, SweOutpu
 PetscErrorCode SweSolverMarchToSteady(SweSolver s, PetscReal dt, PetscReal tmax, PetscReal tol, PetscInt *steps, PetscReal *t, PetscInt *nlu);
 
 /* ------------------------------------------------------------------------------------- */
-/* Scenario files (format "bogaz-scenario" v1 of the mesh module, see solver/FORMAT.md)      */
+/* Scenario files (format "bogaz-scenario" v2 of the mesh module, see solver/FORMAT.md)      */
 /* ------------------------------------------------------------------------------------- */
 typedef struct _p_SweScenarioWriter *SweScenarioWriter;
 typedef struct _p_SweConvergence    *SweConvergence;

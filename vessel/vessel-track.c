@@ -49,7 +49,7 @@ static PetscErrorCode Usage(FILE *fp, ShipAutopilot ap)
   fprintf(fp,
           "Usage: vessel-track --scenario FILE --delta-eta X [OPTIONS] [PETSc options]\n"
           "Sail one ship through the strait in a current scenario; print a JSON summary.\n\n"
-          "  --scenario FILE      scenario file (format bogaz-scenario v1)\n"
+          "  --scenario FILE      scenario file (format bogaz-scenario v1 or v2)\n"
           "  --delta-eta M        sea-level difference of the scenario to use, m\n"
           "  --direction D        north (Asian-side lane) or south (default %s)\n"
           "  --loa M              length over all, m (50-200; --force for others; default %g)\n"

@@ -61,6 +61,8 @@ def strait(tmp, name, q, scale, flux):
                 "--out", os.path.join(out, "annual_risk")])
     bt.expect(r.returncode == 0, f"annual_risk.py for {name}: {bt.status(r)}")
     with h5py.File(os.path.join(out, f"{name}-scenarios.h5"), "w") as f:
+        f.attrs["bogaz_format"] = "bogaz-scenario"
+        f.attrs["bogaz_format_version"] = 2
         for d in (-0.05, 0.3, 0.77):
             g = f.create_group(f"scenarios/deta_{d:+.3f}")
             g.attrs["delta_eta_m"] = d
@@ -108,11 +110,18 @@ with tempfile.TemporaryDirectory() as tmp:
     bt.expect(r.returncode != 0 and "two or more" in r.stderr and not os.path.exists(stem + "1.md"), f"one strait refused: {bt.status(r)}")
     r = bt.run([py, os.path.join(ex, "compare_straits.py"), "--strait", "alpha=" + a[0], "--strait", arg("beta", b), "--out", stem + "1"])
     bt.expect(r.returncode != 0 and "NAME=GEOMETRY_DIR,OUT_DIR" in r.stderr, f"a strait without its output folder refused: {bt.status(r)}")
+    # the scenario file's version: 1 and 2 read, another refused naming it
+    with h5py.File(os.path.join(a[1], "alpha-scenarios.h5"), "a") as f:
+        f.attrs["bogaz_format_version"] = 3
+    r = bt.run([py, os.path.join(ex, "compare_straits.py"), "--strait", arg("alpha", a), "--strait", arg("beta", b), "--out", stem + "1"])
+    bt.expect(r.returncode != 0 and "scenario format version 3, this reader knows versions 1, 2" in r.stderr,
+              f"a scenario file of version 3 refused: {bt.status(r)}")
+    with h5py.File(os.path.join(a[1], "alpha-scenarios.h5"), "a") as f:
+        f.attrs["bogaz_format_version"] = 2
     os.remove(os.path.join(b[0], "published.json"))
     r = bt.run([py, os.path.join(ex, "compare_straits.py"), "--strait", arg("alpha", a), "--strait", arg("beta", b), "--out", stem + "1"])
     bt.expect(r.returncode != 0 and "published.json does not exist" in r.stderr, f"missing published figures refused: {bt.status(r)}")
     r = bt.run([py, os.path.join(ex, "compare_straits.py"), "--strait", arg("alpha", a),
                 "--strait", f"beta={os.path.join(data, 'bosphorus')},{b[1]}", "--out", stem + "1"])
     bt.expect(r.returncode != 0 and "are not those of" in r.stderr, f"results of another strait's regions refused: {bt.status(r)}")
-
 bt.finish("compare_straits")
