@@ -339,7 +339,7 @@ PetscErrorCode SweAssemble_Private(SweSolver s, Vec X, Vec Xdot, Vec F, Mat J)
   for (PetscInt t = s->tstart; t < s->tend; t++) {
     PetscInt ne = s->nl * NE;
     if (s->nl == 1) Element(s, t, x, xd, idx, Re, Je);
-    else SweElementTwoLayer_Private(s, t, x, idx, Re, Je);
+    else SweElementTwoLayer_Private(s, t, x, xd, idx, Re, Je);
     if (F) PetscCall(VecSetValues(F, ne, idx, Re, ADD_VALUES));
     if (J) PetscCall(MatSetValues(J, ne, idx, ne, idx, Je, ADD_VALUES));
   }

@@ -15,8 +15,8 @@
 
 typedef double complex Cx;
 
-/* rho1 / rho2 with the continuation factor on the density difference. */
-static PetscReal DensityRatio(SweSolver s) { return s->par.rho / (s->par.rho + s->drho_scale * (s->par.rho_lower - s->par.rho)); }
+/* rho1 / rho2. */
+static PetscReal DensityRatio(SweSolver s) { return s->par.rho / s->par.rho_lower; }
 
 /* SweLayerThickness in complex arithmetic, and its derivative (real). */
 static Cx        ThicknessC(PetscReal hmin, Cx d) { return hmin + 0.5 * ((d - hmin) + csqrt((d - hmin) * (d - hmin) + hmin * hmin)); }
@@ -102,56 +102,130 @@ static void ExactForcing(SweSolver s, PetscReal x, PetscReal y, Fixed *P)
   for (PetscInt L = 0; L < 2; L++) P->S[L] = H[L] * (gu[4 * L] + gu[4 * L + 3]) + u[2 * L] * gH[L][0] + u[2 * L + 1] * gH[L][1];
 }
 
+/* Smooth max and min of two thicknesses (width d): Newton needs the switch between the basin's
+   thickness and the critical one, and between the basin's and the interior's, to be differentiable. */
+static Cx SMax(Cx a, Cx b, PetscReal d) { return 0.5 * (a + b + csqrt((a - b) * (a - b) + d * d)); }
+static Cx SMin(Cx a, Cx b, PetscReal d) { return 0.5 * (a + b - csqrt((a - b) * (a - b) + d * d)); }
+
+/* Composite Froude number G^2 = qx^2/(g' hx^3) + qo^2/(g' (D - hx)^3) of two layers with normal fluxes
+   qx (thickness hx) and qo (D - hx), and its derivative in hx. */
+static PetscReal Froude2(PetscReal gp, PetscReal qx2, PetscReal qo2, PetscReal D, PetscReal hx, PetscReal *dG)
+{
+  PetscReal ho = D - hx;
+  if (dG) *dG = (-3 * qx2 / (hx * hx * hx * hx) + 3 * qo2 / (ho * ho * ho * ho)) / gp;
+  return (qx2 / (hx * hx * hx) + qo2 / (ho * ho * ho)) / gp;
+}
+
+/* Critical thickness of an exiting layer (Armi & Farmer 1986, J. Fluid Mech. 164): the thickness hx
+   of the layer with flux qx at which the composite Froude number of the two layers (the other with
+   flux qo, total thickness D) is 1, on the branch that is the single-layer critical depth
+   (qx^2/g')^(1/3) when qo = 0 (the exiting layer thin). G^2 falls from infinity at hx = 0 to its
+   least value at hx* = D s/(1 + s), s = (qx^2/qo^2)^(1/4); where that least value exceeds 1 the two
+   layers are supercritical at every interface height and hx* (the least supercritical) is taken. The
+   root is bracketed and bisected in real arithmetic; one Newton step in complex arithmetic then
+   carries the derivatives (the implicit function's, exact at the real root). */
+static Cx CriticalThickness(PetscReal gp, PetscReal hmin, Cx qx, Cx qo, Cx D)
+{
+  PetscReal qx2 = creal(qx * qx), qo2 = creal(qo * qo), Dr = creal(D), lo, hi, dG;
+  Cx        s, hstar;
+
+  if (qx2 <= 0) return 0;
+  if (qo2 > 0) {
+    s     = cpow(qx * qx / (qo * qo), 0.25);
+    hstar = D * s / (1 + s);
+  } else hstar = D;
+  hi = PetscMin(creal(hstar), Dr - 1e-6 * hmin);
+  if (qo2 > 0 && Froude2(gp, qx2, qo2, Dr, creal(hstar), NULL) >= 1) return hstar;
+  lo = 0;
+  for (PetscInt k = 0; k < 100 && hi - lo > 1e-13 * Dr; k++) { /* G^2 - 1 > 0 at lo, <= 0 at hi */
+    PetscReal mid = 0.5 * (lo + hi);
+    if (Froude2(gp, qx2, qo2, Dr, mid, NULL) > 1) lo = mid;
+    else hi = mid;
+  }
+  {
+    PetscReal hr = 0.5 * (lo + hi), G = Froude2(gp, qx2, qo2, Dr, hr, &dG);
+    Cx        ho = D - hr, Gc = (qx * qx / (hr * hr * hr) + qo * qo / (ho * ho * ho)) / gp;
+    (void)G;
+    return hr - (Gc - 1) / dG;
+  }
+}
+
 /* Open-end terms at a boundary point with outward normal n: fb[2L + c] = -(the layer's pressure excess
    over the basin's, averaged over the layer's depth, + the inflow head) n_c, tested with phi;
    gb[L] = H_L u_L.n, tested with psi. The basin is at rest with level ebc and interface zbc; an
    inflowing layer has the total head of the basin (as assemble.c's InflowHead), an outflowing one the
-   static pressure; the flux of an inflowing layer carries the basin's thickness of it. hx: the exact solution's own head
-   terms (manufactured solutions), else 0. */
+   static pressure; the flux of an inflowing layer carries the basin's thickness of it (at most its own
+   with control). hx: the exact solution's own head terms (manufactured solutions), else 0.
+   control (the basins' conditions, not a manufactured solution's): exit control (Armi & Farmer 1986).
+   An outflowing layer leaves with at least its critical thickness: where the basin holds less of it
+   than that (a dense layer spilling into a basin without dense water at that depth, a light one into
+   one without light water), the face's interface is held at the critical one instead of the basin's,
+   and the inflowing layer under or over it loses the basin's head there (the energy the spreading
+   layer loses beyond the exit), so the face is critical; otherwise the basin's interface holds. The
+   interface is set through the lower layer's pressure, the only one it enters. */
 static void BoundaryPhysics(SweSolver s, PetscReal h, const PetscReal n[2], PetscReal ebc, PetscReal zbc, const PetscReal hx[2], PetscBool adv_on,
-                            const Cx w[6], Cx fb[4], Cx gb[2])
+                            PetscBool control, const Cx w[6], Cx fb[4], Cx gb[2])
 {
   const SweParams *p = &s->par;
-  const PetscReal  r = DensityRatio(s), g = p->g;
-  Cx               H[2]   = {ThicknessC(p->h_min, w[4] - w[5]), ThicknessC(p->h_min, w[5] + h)}, pr[2];
+  const PetscReal  r = DensityRatio(s), g = p->g, gp = (1 - r) * g;
+  Cx               H[2] = {ThicknessC(p->h_min, w[4] - w[5]), ThicknessC(p->h_min, w[5] + h)}, pr[2], un[2], sin_[2], zb = zbc, head[2];
   PetscReal        Hbc[2] = {SweLayerThickness(p->h_min, ebc - zbc), SweLayerThickness(p->h_min, zbc + h)};
 
   for (PetscInt L = 0; L < 2; L++) {
-    Cx un = w[2 * L] * n[0] + w[2 * L + 1] * n[1], sin_ = 0.5 * (1 - ctanh(un / INFLOW_EPS));
-    if (L == 0) {
-      /* the upper layer [zeta, eta] against the basin, whose water below zbc is the lower layer's:
-         mean over the layer of max(zbc - z, 0), times g (rho2 - rho1)/rho1 */
-      Cx b = zbc - w[5], m;
-      if (creal(b) <= 0) m = 0;
-      else if (creal(b) < creal(H[0])) m = b * b / (2 * H[0]);
-      else m = b - H[0] / 2;
-      pr[0] = g * (w[4] - ebc) - g * (1 / r - 1) * m;
-    } else {
-      /* the lower layer [-h, zeta]: mean over the layer of zeta - max(z, zbc) (r g eta + (1 - r) g zeta
-         against the basin's r g ebc + (1 - r) g zbc where the basin's interface lies above the layer's;
-         half the layer's thickness where it lies below the floor: the exit of a dense layer into light water) */
-      Cx a = w[5] - zbc, m;
-      if (creal(a) <= 0) m = a;
-      else if (creal(a) < creal(H[1])) m = a - a * a / (2 * H[1]);
-      else m = H[1] / 2;
-      pr[1] = r * g * (w[4] - ebc) + (1 - r) * g * m;
+    un[L]   = w[2 * L] * n[0] + w[2 * L + 1] * n[1];
+    sin_[L] = 0.5 * (1 - ctanh(un[L] / INFLOW_EPS));
+    head[L] = sin_[L];
+  }
+  Cx eb = ebc, on[2] = {0, 0};
+  if (control) {
+    for (PetscInt L = 0; L < 2; L++) {
+      /* layer L outflowing (weight 1 - sin_[L]) leaves with he >= its critical thickness hc */
+      Cx hc = CriticalThickness(gp, p->h_min, H[L] * un[L], H[1 - L] * un[1 - L], H[0] + H[1]), he = SMax(Hbc[L], hc, p->h_min);
+      on[L] = (1 - sin_[L]) * 0.5 * (1 + ctanh((hc - Hbc[L]) / p->h_min)); /* the exit is controlled */
+      zb += (1 - sin_[L]) * ((L == 0 ? ebc - he : he - h) - zbc);
     }
-    if (adv_on) pr[L] += sin_ * 0.5 * (w[2 * L] * w[2 * L] + w[2 * L + 1] * w[2 * L + 1]) - hx[L];
+    /* an upper layer leaving under control over a lower one coming in: the lower layer's Bernoulli from the
+       basin, r g eta + g' zeta + |u2|^2/2 = r g ebc + g' zbc, held at the critical interface zb through the
+       level the face is held at (the upper layer's pressure), the interface through the lower layer's */
+    eb += on[0] * (gp * (zbc - zb) - (adv_on ? 0.5 * (w[2] * w[2] + w[3] * w[3]) : 0)) / (r * g);
+    head[1] *= 1 - on[0];
+  }
+  /* the upper layer [zeta, eta] against the basin, whose water below zb is the lower layer's: mean over
+     the layer of max(zb - z, 0), times g (rho2 - rho1)/rho1 */
+  {
+    Cx b = zb - w[5], m;
+    if (creal(b) <= 0) m = 0;
+    else if (creal(b) < creal(H[0])) m = b * b / (2 * H[0]);
+    else m = b - H[0] / 2;
+    pr[0] = g * (w[4] - eb) - g * (1 / r - 1) * m;
+  }
+  /* the lower layer [-h, zeta]: mean over the layer of zeta - max(z, zb) (r g eta + (1 - r) g zeta against
+     the basin's r g ebc + (1 - r) g zb where the basin's interface lies above the layer's; half the layer's
+     thickness where it lies below the floor: the exit of a dense layer into light water) */
+  {
+    Cx a = w[5] - zb, m;
+    if (creal(a) <= 0) m = a;
+    else if (creal(a) < creal(H[1])) m = a - a * a / (2 * H[1]);
+    else m = H[1] / 2;
+    pr[1] = r * g * (w[4] - eb) + (1 - r) * g * m;
+  }
+  for (PetscInt L = 0; L < 2; L++) {
+    if (adv_on) pr[L] += head[L] * 0.5 * (w[2 * L] * w[2 * L] + w[2 * L + 1] * w[2 * L + 1]) - hx[L];
     fb[2 * L]     = -pr[L] * n[0];
     fb[2 * L + 1] = -pr[L] * n[1];
     /* upwind thickness: an inflowing layer brings the basin's thickness of it (none of a layer the basin
        does not hold at this depth), an outflowing one its own */
-    gb[L] = (sin_ * Hbc[L] + (1 - sin_) * H[L]) * un;
+    gb[L] = (sin_[L] * (control ? SMin(Hbc[L], H[L], p->h_min) : Hbc[L]) + (1 - sin_[L]) * H[L]) * un[L];
   }
 }
 
 /* Element geometry (SweTriangleGeometry) and unknowns. */
 typedef struct {
   PetscInt  node[6];
-  PetscReal xv[3][2], gl[3][2], A, hv[3], gh[2], Ue[N2];
+  PetscReal xv[3][2], gl[3][2], A, hv[3], gh[2], Ue[N2], Ud[N2]; /* unknowns and their time derivatives (0 when steady) */
 } Elem2;
 
-static void SetUp2(SweSolver s, PetscInt t, const PetscScalar *X, Elem2 *E, PetscInt idx[N2])
+static void SetUp2(SweSolver s, PetscInt t, const PetscScalar *X, const PetscScalar *Xd, Elem2 *E, PetscInt idx[N2])
 {
   const PetscInt *v = &s->tri[3 * t];
 
@@ -161,7 +235,10 @@ static void SetUp2(SweSolver s, PetscInt t, const PetscScalar *X, Elem2 *E, Pets
       for (PetscInt c = 0; c < 2; c++) idx[4 * a + 2 * L + c] = SweDofVelLayer(s, E->node[a], L, c);
   for (PetscInt L = 0; L < 2; L++)
     for (PetscInt k = 0; k < 3; k++) idx[24 + 3 * L + k] = SweDofEtaLayer(s, v[k], L);
-  for (PetscInt i = 0; i < N2; i++) E->Ue[i] = X[idx[i]];
+  for (PetscInt i = 0; i < N2; i++) {
+    E->Ue[i] = X[idx[i]];
+    E->Ud[i] = Xd ? Xd[idx[i]] : 0;
+  }
 }
 
 /* Derivatives of a point function's no outputs with respect to the six point unknowns by complex steps. */
@@ -190,12 +267,12 @@ static void InteriorFn(SweSolver s, const void *ctx, const Cx w[6], Cx out[])
 
 typedef struct {
   PetscReal h, n[2], ebc, zbc, hx[2];
-  PetscBool adv_on;
+  PetscBool adv_on, control;
 } BoundaryCtx;
 static void BoundaryFn(SweSolver s, const void *ctx, const Cx w[6], Cx out[])
 {
   const BoundaryCtx *c = (const BoundaryCtx *)ctx;
-  BoundaryPhysics(s, c->h, c->n, c->ebc, c->zbc, c->hx, c->adv_on, w, out, out + 4);
+  BoundaryPhysics(s, c->h, c->n, c->ebc, c->zbc, c->hx, c->adv_on, c->control, w, out, out + 4);
 }
 
 static void Interior2(SweSolver s, const Elem2 *E, PetscReal Re[N2], PetscReal *Je)
@@ -203,11 +280,12 @@ static void Interior2(SweSolver s, const Elem2 *E, PetscReal Re[N2], PetscReal *
   const SweParams *p  = &s->par;
   const PetscReal  nu = p->nu, sc = s->sc, r = DensityRatio(s), ce[2] = {p->g, r * p->g}, cz[2] = {0, (1 - r) * p->g};
   const PetscBool  adv_on = (PetscBool)(p->advection && !s->linearised);
+  const PetscReal  shift  = s->transient ? s->shift : 0;
 
   for (PetscInt q = 0; q < BOGAZ_TRI_QUAD_NPOINTS; q++) {
     const PetscReal *l = BogazTriQuadPoints[q];
     const PetscReal  W = BogazTriQuadWeights[q] * E->A;
-    PetscReal        phi[6], dphi[6][2], u[4] = {0, 0, 0, 0}, eta = 0, zeta = 0, D[8][6];
+    PetscReal        phi[6], dphi[6][2], u[4] = {0, 0, 0, 0}, ud[4] = {0, 0, 0, 0}, eta = 0, zeta = 0, etad = 0, zetad = 0, D[8][6], dH[2][2];
     Fixed            P;
     Cx               w[6], f0[4], g1[4];
     InteriorCtx      ctx;
@@ -219,12 +297,15 @@ static void Interior2(SweSolver s, const Elem2 *E, PetscReal Re[N2], PetscReal *
         for (PetscInt c = 0; c < 2; c++) {
           PetscReal U = E->Ue[4 * a + 2 * L + c];
           u[2 * L + c] += U * phi[a];
+          ud[2 * L + c] += E->Ud[4 * a + 2 * L + c] * phi[a];
           P.du[L][c][0] += U * dphi[a][0];
           P.du[L][c][1] += U * dphi[a][1];
         }
     for (PetscInt j = 0; j < 3; j++) {
       eta += E->Ue[24 + j] * l[j];
       zeta += E->Ue[27 + j] * l[j];
+      etad += E->Ud[24 + j] * l[j];
+      zetad += E->Ud[27 + j] * l[j];
       P.h += E->hv[j] * l[j];
       for (PetscInt d = 0; d < 2; d++) {
         P.ge[d] += E->Ue[24 + j] * E->gl[j][d];
@@ -245,13 +326,20 @@ static void Interior2(SweSolver s, const Elem2 *E, PetscReal Re[N2], PetscReal *
     w[4] = eta;
     w[5] = zeta;
     InteriorPhysics(s, &P, w, adv_on, s->linearised, f0, g1);
+    /* the layers' thicknesses in eta and zeta: H1 = S(eta - zeta), H2 = S(zeta + h) */
+    dH[0][0] = ThicknessDeriv(p->h_min, eta - zeta);
+    dH[0][1] = -dH[0][0];
+    dH[1][0] = 0;
+    dH[1][1] = ThicknessDeriv(p->h_min, zeta + P.h);
     for (PetscInt a = 0; a < 6; a++)
       for (PetscInt L = 0; L < 2; L++)
         for (PetscInt c = 0; c < 2; c++)
-          Re[4 * a + 2 * L + c] += W * (phi[a] * creal(f0[2 * L + c]) + nu * (dphi[a][0] * P.du[L][c][0] + dphi[a][1] * P.du[L][c][1]));
+          Re[4 * a + 2 * L + c] +=
+            W * (phi[a] * (ud[2 * L + c] + creal(f0[2 * L + c])) + nu * (dphi[a][0] * P.du[L][c][0] + dphi[a][1] * P.du[L][c][1]));
     for (PetscInt L = 0; L < 2; L++)
       for (PetscInt i = 0; i < 3; i++)
-        Re[24 + 3 * L + i] += W * sc * (E->gl[i][0] * creal(g1[2 * L]) + E->gl[i][1] * creal(g1[2 * L + 1]) - l[i] * P.S[L]);
+        Re[24 + 3 * L + i] +=
+          W * sc * (E->gl[i][0] * creal(g1[2 * L]) + E->gl[i][1] * creal(g1[2 * L + 1]) + l[i] * (dH[L][0] * etad + dH[L][1] * zetad - P.S[L]));
     if (!Je) continue;
     ctx.P      = &P;
     ctx.adv_on = adv_on;
@@ -262,7 +350,7 @@ static void Interior2(SweSolver s, const Elem2 *E, PetscReal Re[N2], PetscReal *
       for (PetscInt m = 0; m < 4; m++) { /* column: velocity component m of node b */
         PetscInt col = 4 * b + m;
         for (PetscInt a = 0; a < 6; a++) {
-          PetscReal visc = nu * (dphi[a][0] * dphi[b][0] + dphi[a][1] * dphi[b][1]);
+          PetscReal visc = nu * (dphi[a][0] * dphi[b][0] + dphi[a][1] * dphi[b][1]) + shift * phi[a] * phi[b];
           for (PetscInt k = 0; k < 4; k++)
             Je[(4 * a + k) * N2 + col] += W * (phi[a] * (D[k][m] * phi[b] + (k == m ? ugb[k / 2] : 0)) + (k == m ? visc : 0));
         }
@@ -280,8 +368,10 @@ static void Interior2(SweSolver s, const Elem2 *E, PetscReal Re[N2], PetscReal *
         }
       for (PetscInt L = 0; L < 2; L++)
         for (PetscInt i = 0; i < 3; i++) {
-          Je[(24 + 3 * L + i) * N2 + 24 + j] += W * sc * (E->gl[i][0] * D[4 + 2 * L][4] + E->gl[i][1] * D[4 + 2 * L + 1][4]) * l[j];
-          Je[(24 + 3 * L + i) * N2 + 27 + j] += W * sc * (E->gl[i][0] * D[4 + 2 * L][5] + E->gl[i][1] * D[4 + 2 * L + 1][5]) * l[j];
+          Je[(24 + 3 * L + i) * N2 + 24 + j] +=
+            W * sc * (E->gl[i][0] * D[4 + 2 * L][4] + E->gl[i][1] * D[4 + 2 * L + 1][4] + shift * l[i] * dH[L][0]) * l[j];
+          Je[(24 + 3 * L + i) * N2 + 27 + j] +=
+            W * sc * (E->gl[i][0] * D[4 + 2 * L][5] + E->gl[i][1] * D[4 + 2 * L + 1][5] + shift * l[i] * dH[L][1]) * l[j];
         }
     }
   }
@@ -298,9 +388,10 @@ static void Boundary2(SweSolver s, const Elem2 *E, PetscInt kk, PetscInt tag, Pe
   PetscReal        dx = E->xv[k2][0] - E->xv[k1][0], dy = E->xv[k2][1] - E->xv[k1][1], len = PetscSqrtReal(dx * dx + dy * dy);
   BoundaryCtx      ctx;
 
-  ctx.n[0]   = dy / len;
-  ctx.n[1]   = -dx / len;
-  ctx.adv_on = adv_on;
+  ctx.n[0]    = dy / len;
+  ctx.n[1]    = -dx / len;
+  ctx.adv_on  = adv_on;
+  ctx.control = (PetscBool)!s->exact2;
   for (PetscInt q = 0; q < BOGAZ_EDGE_QUAD_NPOINTS; q++) {
     PetscReal l[3], phi[6], u[4] = {0, 0, 0, 0}, eta = 0, zeta = 0, h = 0, W = BogazEdgeQuadWeights[q] * len, x, y, D[6][6];
     Cx        w[6], fb[4], gb[2];
@@ -344,7 +435,7 @@ static void Boundary2(SweSolver s, const Elem2 *E, PetscInt kk, PetscInt tag, Pe
     for (PetscInt k = 0; k < 4; k++) w[k] = u[k];
     w[4] = eta;
     w[5] = zeta;
-    BoundaryPhysics(s, h, ctx.n, ctx.ebc, ctx.zbc, ctx.hx, adv_on, w, fb, gb);
+    BoundaryPhysics(s, h, ctx.n, ctx.ebc, ctx.zbc, ctx.hx, adv_on, ctx.control, w, fb, gb);
     for (PetscInt a = 0; a < 6; a++)
       for (PetscInt k = 0; k < 4; k++) Re[4 * a + k] += W * creal(fb[k]) * phi[a];
     for (PetscInt L = 0; L < 2; L++)
@@ -394,11 +485,11 @@ static void WallRows2(SweSolver s, const Elem2 *E, PetscReal Re[N2], PetscReal *
   }
 }
 
-void SweElementTwoLayer_Private(SweSolver s, PetscInt t, const PetscScalar *X, PetscInt idx[], PetscReal Re[], PetscReal *Je)
+void SweElementTwoLayer_Private(SweSolver s, PetscInt t, const PetscScalar *X, const PetscScalar *Xd, PetscInt idx[], PetscReal Re[], PetscReal *Je)
 {
   Elem2 E;
 
-  SetUp2(s, t, X, &E, idx);
+  SetUp2(s, t, X, Xd, &E, idx);
   for (PetscInt i = 0; i < N2; i++) Re[i] = 0;
   if (Je) PetscArrayzero(Je, N2 * N2);
   Interior2(s, &E, Re, Je);

@@ -33,7 +33,6 @@ struct _p_SweSolver {
   void              *exact_ctx;
   SweExactTwoLayerFn exact2;
   void              *exact2_ctx;
-  PetscReal          drho_scale; /* continuation factor on rho_lower - rho (two-layer; 1 when solved) */
 
   PetscInt   ndof, nnz;
   PetscInt  *ctype;    /* per P2 node */
@@ -47,8 +46,10 @@ struct _p_SweSolver {
   Mat        J;
   SNES       snes;
   PetscBool  setup, linearised;
-  PetscReal  shift;     /* TS shift (0 for steady) */
-  PetscBool  transient; /* time terms present */
+  PetscReal  shift;         /* TS shift (0 for steady) */
+  PetscBool  transient;     /* time terms present */
+  PetscReal  ptc_dt0;       /* two layers: first pseudo-time step of a steady solve, s */
+  PetscInt   ptc_max_steps; /* two layers: most pseudo-time steps */
 
   PetscInt      its, nlu, maxit;
   PetscReal     rtol_ref, atol_user, rtol_user;
@@ -81,7 +82,7 @@ static inline PetscReal SweLayerThickness(PetscReal hmin, PetscReal d)
 PetscErrorCode SweAssemble_Private(SweSolver s, Vec X, Vec Xdot, Vec F, Mat J);
 /* Two-layer element (assemble_two.c): residual Re[30] and Jacobian Je[30 x 30] of triangle t, unknowns
    ordered (u1, v1, u2, v2) per P2 node, then eta, then zeta per vertex; global indices in idx. */
-void SweElementTwoLayer_Private(SweSolver s, PetscInt t, const PetscScalar *X, PetscInt idx[], PetscReal Re[], PetscReal *Je);
+void SweElementTwoLayer_Private(SweSolver s, PetscInt t, const PetscScalar *X, const PetscScalar *Xd, PetscInt idx[], PetscReal Re[], PetscReal *Je);
 /* The state at rest: zero velocity and surface, the interface (two layers) at its start-up depth. */
 PetscErrorCode SweRestState_Private(SweSolver s, Vec U);
 /* Interface elevation (m) at rest at depth h: -min(upper_thickness, h). */

@@ -159,9 +159,10 @@ PetscErrorCode SweSolverCreate(MPI_Comm comm, BogazMesh mesh, SweSolver *s)
   PetscCallMPI(MPI_Comm_rank(comm, &S->rank));
   PetscCallMPI(MPI_Comm_size(comm, &S->size));
   PetscCall(SweParamsDefault(&S->par));
-  S->rtol_ref   = 1e-10;
-  S->nl         = 1;
-  S->drho_scale = 1;
+  S->rtol_ref      = 1e-10;
+  S->nl            = 1;
+  S->ptc_dt0       = 10;
+  S->ptc_max_steps = 400;
   PetscCall(PetscLogEventRegister("SweResidual", PETSC_OBJECT_CLASSID, &S->ev_res));
   PetscCall(PetscLogEventRegister("SweJacobian", PETSC_OBJECT_CLASSID, &S->ev_jac));
   *s = S;
@@ -337,7 +338,14 @@ PetscErrorCode SweSolverSetFromOptions(SweSolver s)
   PetscCall(PetscOptionsReal("-swe_u_ref", "speed of the linearised start-up friction (m/s)", "SweParams", p->u_ref, &p->u_ref, NULL));
   PetscCall(PetscOptionsBool("-swe_advection", "include advection", "SweParams", p->advection, &p->advection, NULL));
   PetscCall(PetscOptionsReal("-swe_rtol", "Newton tolerance relative to the residual at rest", "SweSolver", s->rtol_ref, &s->rtol_ref, NULL));
+  PetscCall(
+    PetscOptionsReal("-swe_ptc_dt0", "two-layer: first pseudo-time step of the steady solve (s)", "SweSolver", s->ptc_dt0, &s->ptc_dt0, NULL));
+  PetscCall(PetscOptionsInt("-swe_ptc_max_steps", "two-layer: most pseudo-time steps of the steady solve", "SweSolver", s->ptc_max_steps,
+                            &s->ptc_max_steps, NULL));
   PetscOptionsEnd();
+  PetscCheck(s->ptc_dt0 > 0 && PetscIsNormalReal(s->ptc_dt0), s->comm, PETSC_ERR_ARG_OUTOFRANGE, "-swe_ptc_dt0 %g is not a positive time step",
+             (double)s->ptc_dt0);
+  PetscCheck(s->ptc_max_steps > 0, s->comm, PETSC_ERR_ARG_OUTOFRANGE, "-swe_ptc_max_steps %" PetscInt_FMT " is not positive", s->ptc_max_steps);
   PetscFunctionReturn(0);
 }
 
@@ -751,40 +759,75 @@ static PetscErrorCode SolveSteadyOnce(SweSolver s, SweGuess guess, PetscBool *co
   PetscFunctionReturn(0);
 }
 
-/* Two layers from rest: continuation in the density difference, whose full value Newton does not reach
-   from rest (the interface has to move across the whole column at the ends). The factor on
-   rho_lower - rho starts at 1/64 and doubles, its step halved on failure down to 1/4096 of the
-   difference; each step starts from the last converged state. */
-static PetscErrorCode SolveTwoLayerContinuation(SweSolver s, SweGuess guess, PetscBool *converged)
+/* Two layers from rest: pseudo-transient continuation (Kelley & Keyes 1998, SIAM J. Numer. Anal. 35):
+   backward-Euler steps (M/dt + J) dU = -F(U) of the layers' own transient, the step dt growing by
+   switched evolution relaxation, dt_{k+1} = dt_k |F_k| / |F_{k+1}| (at most 4x a step), until it is
+   Newton's (dt -> infinity). From rest the two basins' waters have to exchange along the whole
+   channel through hydraulic controls at its ends: plain Newton does not reach that state, while the
+   pseudo-time steps follow the gravity currents the exchange starts as. A step that raises the residual
+   more than tenfold or leaves a non-finite one is retried with dt / 4. The first dt is the time a
+   long wave takes across a tenth of the mean element (-swe_ptc_dt0 overrides), and steps stop after
+   -swe_ptc_max_steps. Newton's tolerance as SolveSteadyOnce's (relative to the residual at rest). */
+static PetscErrorCode SolveTwoLayerPseudo(SweSolver s, SweGuess guess, PetscBool *converged)
 {
-  PetscReal f = 0, step = 1.0 / 64;
-  PetscInt  its = 0, nlu = 0;
-  PetscBool first = PETSC_TRUE;
+  Vec                U0, Z, dU;
+  KSP                ksp;
+  KSPConvergedReason kr;
+  PetscReal          ref, fn, fnew, dt = s->ptc_dt0;
+  PetscInt           steps = 0, nlu = 0;
 
   PetscFunctionBegin;
   *converged = PETSC_FALSE;
-  while (f < 1) {
-    PetscReal next = PetscMin(1.0, f + step);
-    PetscBool ok;
-    s->drho_scale = next;
-    PetscCall(SolveSteadyOnce(s, first ? guess : SWE_GUESS_CURRENT, &ok));
-    its += s->its;
-    nlu += s->nlu;
-    PetscCall(PetscInfo(s->snes, "two-layer continuation: density factor %g %s after %" PetscInt_FMT " Newton iterations\n", (double)next,
-                        ok ? "converged" : "failed", s->its));
-    if (ok) {
-      f     = next;
-      first = PETSC_FALSE;
-      step *= 2;
-    } else {
-      step /= 2;
-      if (step < 1.0 / 4096) break;
+  PetscCall(VecDuplicate(s->U, &U0));
+  PetscCall(VecDuplicate(s->U, &Z));
+  PetscCall(VecDuplicate(s->U, &dU));
+  PetscCall(VecCopy(s->U, U0));
+  s->transient = PETSC_FALSE;
+  PetscCall(SweRestState_Private(s, Z));
+  PetscCall(SweAssemble_Private(s, Z, NULL, s->F, NULL));
+  PetscCall(VecNorm(s->F, NORM_2, &ref));
+  s->atol_steady = PetscMax(PetscMax(s->atol_user, s->rtol_ref * ref), 1e-250);
+  if (guess != SWE_GUESS_CURRENT) PetscCall(VecCopy(Z, s->U));
+  PetscCall(SweAssemble_Private(s, s->U, NULL, s->F, NULL));
+  PetscCall(VecNorm(s->F, NORM_2, &fn));
+  PetscCall(SNESGetKSP(s->snes, &ksp));
+  s->nhist = 0;
+  while (fn > s->atol_steady && steps < s->ptc_max_steps && PetscIsNormalReal(dt)) {
+    s->transient = PETSC_TRUE;
+    s->shift     = 1 / dt;
+    PetscCall(SweAssemble_Private(s, s->U, NULL, NULL, s->J));
+    s->transient = PETSC_FALSE;
+    PetscCall(KSPSetOperators(ksp, s->J, s->J));
+    PetscCall(KSPSolve(ksp, s->F, dU));
+    PetscCall(KSPGetConvergedReason(ksp, &kr));
+    nlu++;
+    steps++;
+    PetscCall(VecAXPY(s->U, -1, dU));
+    PetscCall(SweAssemble_Private(s, s->U, NULL, s->F, NULL));
+    PetscCall(VecNorm(s->F, NORM_2, &fnew));
+    if (kr < 0 || !PetscIsNormalReal(fnew) || fnew > 10 * fn) { /* reject: back to the last state, a shorter step */
+      PetscCall(VecAXPY(s->U, 1, dU));
+      PetscCall(SweAssemble_Private(s, s->U, NULL, s->F, NULL));
+      dt /= 4;
+      if (dt < 1e-6 * s->ptc_dt0) break;
+      continue;
     }
+    if (s->nhist < (PetscInt)(sizeof(s->hist) / sizeof(s->hist[0]))) s->hist[s->nhist++] = fnew;
+    dt *= PetscMin(4, PetscMax(1.25, fn / fnew));
+    fn = fnew;
+    PetscCall(PetscInfo(s->snes, "two-layer pseudo-time step %" PetscInt_FMT ": dt %g s, |F| %g\n", steps, (double)dt, (double)fn));
   }
-  s->drho_scale = 1;
-  s->its        = its;
-  s->nlu        = nlu;
-  *converged    = (PetscBool)(f >= 1);
+  s->its     = steps;
+  s->nlu     = nlu;
+  s->fnorm   = fn;
+  s->fnorm0  = ref;
+  *converged = (PetscBool)(fn <= s->atol_steady);
+  PetscCall(PetscInfo(s->snes, "two-layer steady solve: %s after %" PetscInt_FMT " pseudo-time steps, |F| %g (at rest %g)\n",
+                      *converged ? "converged" : "not converged", steps, (double)fn, (double)ref));
+  if (!*converged) PetscCall(VecCopy(U0, s->U));
+  PetscCall(VecDestroy(&U0));
+  PetscCall(VecDestroy(&Z));
+  PetscCall(VecDestroy(&dU));
   PetscFunctionReturn(0);
 }
 
@@ -793,7 +836,7 @@ PetscErrorCode SweSolverSolveSteady(SweSolver s, SweGuess guess, PetscBool *conv
   PetscFunctionBegin;
   PetscCall(SweSolverSetUp(s));
   /* (a manufactured solution's forcing holds at the full density difference only) */
-  if (s->nl == 2 && guess != SWE_GUESS_CURRENT && !s->exact2) PetscCall(SolveTwoLayerContinuation(s, guess, converged));
+  if (s->nl == 2 && !s->exact2) PetscCall(SolveTwoLayerPseudo(s, guess, converged));
   else PetscCall(SolveSteadyOnce(s, guess, converged));
   PetscFunctionReturn(0);
 }
