@@ -50,3 +50,7 @@ swe_test_event = custom_target('swe-test-event',
   output : ['swe-test-event.h5', 'swe-test-event.xdmf'],
   command : [swe_solve, '--resolution', '150', '--column', 'upper-layer:15', '--event', '@INPUT@', '--out', '@OUTPUT0@'],
   build_by_default : false)
+
+# two-layer lock exchange against Armi & Farmer (four steady solves; not in the unit suite, which CI reruns under the sanitizers)
+test_exchange = executable('test_exchange', 'test_exchange.c', dependencies : bogaz_solver_dep, include_directories : test_inc)
+test('test_exchange', test_exchange, suite : ['solver'], workdir : meson.current_build_dir(), timeout : 300)

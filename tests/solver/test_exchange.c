@@ -1,0 +1,146 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Two-layer exchange through a channel with a contraction between a light basin and a dense one (lock exchange) against Armi & Farmer's maximal
+ * exchange. */
+#include "bogaz_test.h"
+#include "swe_test.h"
+#include "solver_impl.h"
+
+/* At equal levels the dense basin's pressure exceeds the light one's at every depth, and the channel
+   floods with dense water flowing north (the pseudo-time march diverges there): the exchange of the
+   theory, with zero net flux, lies at the level difference that balances the basins' columns. */
+
+/* The channel: 20 km long, 20 m deep, bmin = 1 km wide at the middle, widening as a parabola to 3 km at
+   both ends; the open-north basin holds light water only, the open-south one dense water only. */
+#define LX   20000.0
+#define HX   20.0
+#define BMIN 1000.0
+#define BEND 3000.0
+
+static PetscReal Width(PetscReal x, PetscReal y, void *ctx)
+{
+  PetscReal s = 2 * x / LX - 1;
+  (void)y;
+  (void)ctx;
+  return BMIN + (BEND - BMIN) * s * s;
+}
+static PetscReal Depth(PetscReal x, PetscReal y, void *ctx)
+{
+  (void)x;
+  (void)y;
+  (void)ctx;
+  return HX;
+}
+
+/* Armi & Farmer (1986) for zero net flux (Boussinesq, rigid lid, inviscid): critical flow at the
+   narrowest section with the interface at mid-depth and q = Q/bmin = (1/4) sqrt(g' H^3) each way; at a
+   width b the thin-layer (supercritical) branch of the energy relation between the layers,
+   (Q/b)^2 (1/h^2 - 1/(H - h)^2)/2 + g' h = g' H/2, for the thickness h of the layer that leaves. */
+static PetscReal ExitThickness(PetscReal gp, PetscReal Q, PetscReal b)
+{
+  PetscReal q = Q / b, lo = 1e-6 * HX, hi = HX / 2;
+  for (PetscInt k = 0; k < 200; k++) {
+    PetscReal h = 0.5 * (lo + hi), f = 0.5 * q * q * (1 / (h * h) - 1 / ((HX - h) * (HX - h))) + gp * h - gp * HX / 2;
+    if (f > 0) lo = h;
+    else hi = h;
+  }
+  return 0.5 * (lo + hi);
+}
+
+/* Steady exchange at a delta eta (north minus south, m) from the solver's present state: the layers'
+   residual-consistent fluxes through the narrowest section (positive southward). */
+static PetscErrorCode Exchange(SweSolver s, PetscReal deta, PetscBool first, PetscReal q[2], PetscInt *steps)
+{
+  PetscBool ok;
+  PetscReal line[4] = {LX / 2, -BEND, LX / 2, BEND};
+
+  PetscFunctionBegin;
+  PetscCall(SweSolverSetDeltaEta(s, deta, 0));
+  PetscCall(SweSolverSolveSteady(s, first ? SWE_GUESS_ZERO : SWE_GUESS_CURRENT, &ok));
+  PetscCall(SweSolverGetSolveInfo(s, steps, NULL, NULL, NULL));
+  EXPECT(ok, "lock exchange at delta eta %g m: the pseudo-time solve did not converge", (double)deta);
+  for (PetscInt L = 0; L < 2; L++) PetscCall(SweSolverComputeLineFluxLayer(s, L, 2, line, &q[L]));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD,
+                        "lock exchange, delta eta %.4f m: upper %.1f, lower %.1f, net %.1f m3/s (%" PetscInt_FMT " pseudo-time steps)\n",
+                        (double)deta, (double)q[0], (double)q[1], (double)(q[0] + q[1]), *steps));
+  PetscFunctionReturn(0);
+}
+
+/* The interface elevation (m) at the channel's centre line at x. */
+static PetscErrorCode InterfaceAt(SweSolver s, BogazMesh mesh, PetscReal x, PetscReal *zeta)
+{
+  PetscInt         nv, nt, nb, best = -1;
+  const PetscReal *xy;
+  PetscReal       *z, d = PETSC_MAX_REAL;
+
+  PetscFunctionBegin;
+  PetscCall(BogazMeshGetSizes(mesh, &nv, &nt, &nb));
+  PetscCall(BogazMeshGetNodes(mesh, &xy));
+  PetscCall(PetscMalloc1(nv, &z));
+  PetscCall(SweSolverGetLowerFields(s, NULL, NULL, z, NULL, NULL));
+  for (PetscInt i = 0; i < nv; i++) {
+    PetscReal e = PetscSqr(xy[2 * i] - x) + PetscSqr(xy[2 * i + 1]);
+    if (e < d) {
+      d    = e;
+      best = i;
+    }
+  }
+  *zeta = z[best];
+  PetscCall(PetscFree(z));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Run(void)
+{
+  BogazMesh mesh;
+  SweSolver s;
+  PetscReal de[3] = {0, 0.15, 0.16}, q[3][2], gp, qaf, d0, x0, z[3], hth;
+  PetscInt  steps;
+
+  PetscFunctionBegin;
+  PetscCall(ChannelMesh(LX, BEND, 80, 6, Width, Depth, NULL, &mesh));
+  PetscCall(SweSolverCreate(PETSC_COMM_WORLD, mesh, &s));
+  PetscCall(SweSolverSetColumn(s, "two-layer", HX / 2));
+  PetscCall(SweSolverSetFriction(s, "none", 0));
+  s->par.coriolis              = PETSC_FALSE;
+  s->par.interface_cf          = 0;
+  s->par.interface_depth_north = 2 * HX; /* below the bed: light water only */
+  s->par.interface_depth_south = 0;      /* dense water up to the surface */
+  PetscCall(SweSolverSetFromOptions(s));
+  gp  = s->par.g * (1 - s->par.rho / s->par.rho_lower);
+  qaf = BMIN * 0.25 * PetscSqrtReal(gp * HX * HX * HX);
+
+  /* the level difference of zero net flux, by the secant between two solves that bracket it */
+  PetscCall(Exchange(s, de[1], PETSC_TRUE, q[1], &steps));
+  PetscCall(Exchange(s, de[2], PETSC_FALSE, q[2], &steps));
+  EXPECT((q[1][0] + q[1][1]) * (q[2][0] + q[2][1]) < 0, "delta eta %g and %g m do not bracket zero net flux (%g, %g m3/s)", (double)de[1],
+         (double)de[2], (double)(q[1][0] + q[1][1]), (double)(q[2][0] + q[2][1]));
+  d0 = de[1] - (q[1][0] + q[1][1]) * (de[2] - de[1]) / ((q[2][0] + q[2][1]) - (q[1][0] + q[1][1]));
+  PetscCall(Exchange(s, d0, PETSC_FALSE, q[0], &steps));
+  x0 = 0.5 * (q[0][0] - q[0][1]);
+  PetscCall(InterfaceAt(s, mesh, LX / 2, &z[1]));
+  PetscCall(InterfaceAt(s, mesh, 0, &z[0]));
+  PetscCall(InterfaceAt(s, mesh, LX, &z[2]));
+  hth = ExitThickness(gp, qaf, BEND);
+  PetscCall(
+    PetscPrintf(PETSC_COMM_WORLD,
+                "zero net flux at delta eta %.4f m (hydrostatic balance of the basins' columns (rho2/rho1 - 1) H/2 = %.4f m): exchange %.1f m3/s "
+                "each way, Armi & Farmer %.1f (%+.2f %%); net %.1f m3/s\n",
+                (double)d0, (double)((s->par.rho_lower / s->par.rho - 1) * HX / 2), (double)x0, (double)qaf, (double)(100 * (x0 / qaf - 1)),
+                (double)(q[0][0] + q[0][1])));
+  PetscCall(
+    PetscPrintf(PETSC_COMM_WORLD,
+                "interface: %.2f m below the surface at the contraction (Armi & Farmer %.2f); leaving layers %.2f m (north, lower) and %.2f m "
+                "(south, upper) thick at the ends (Armi & Farmer's thin branch %.2f m)\n",
+                (double)(-z[1]), HX / 2, (double)(z[0] + HX), (double)(-z[2]), (double)hth));
+  EXPECT(PetscAbsReal(q[0][0] + q[0][1]) <= 0.01 * qaf, "net flux %g m3/s at the secant's delta eta %g m", (double)(q[0][0] + q[0][1]), (double)d0);
+  EXPECT(PetscAbsReal(x0 / qaf - 1) <= 0.03, "exchange %g m3/s not within 3 %% of Armi & Farmer's %g", (double)x0, (double)qaf);
+  EXPECT(PetscAbsReal(-z[1] - HX / 2) <= 0.05 * HX, "interface %g m below the surface at the contraction, not within 5 %% of %g", (double)(-z[1]),
+         HX / 2);
+  EXPECT(PetscAbsReal(z[0] + HX - hth) <= 0.25 * hth && PetscAbsReal(-z[2] - hth) <= 0.25 * hth,
+         "leaving layers %g and %g m thick at the ends, not within 25 %% of Armi & Farmer's %g", (double)(z[0] + HX), (double)(-z[2]), (double)hth);
+  PetscCall(SweSolverDestroy(&s));
+  PetscCall(BogazMeshDestroy(&mesh));
+  PetscFunctionReturn(0);
+}
+
+BOGAZ_TEST_MAIN(Run)
