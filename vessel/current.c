@@ -246,6 +246,36 @@ static inline void P2(const PetscInt *v, const PetscInt *e, const PetscReal b[3]
   *val = BogazP2Evaluate(b, (const PetscReal(*)[2])gb, f, fm, grad);
 }
 
+/* Gradients of the barycentric coordinates of triangle v: gb[2 j + d] = d lambda_j / d x_d. */
+static void BarycentricGradients(BogazCurrent c, const PetscInt *v, PetscReal gb[6])
+{
+  const PetscReal *p0 = &c->xy[2 * v[0]], *p1 = &c->xy[2 * v[1]], *p2 = &c->xy[2 * v[2]];
+  PetscReal        a2 = (p1[0] - p0[0]) * (p2[1] - p0[1]) - (p1[1] - p0[1]) * (p2[0] - p0[0]);
+  gb[0] = (p1[1] - p2[1]) / a2, gb[1] = (p2[0] - p1[0]) / a2;
+  gb[2] = (p2[1] - p0[1]) / a2, gb[3] = (p0[0] - p2[0]) / a2;
+  gb[4] = (p0[1] - p1[1]) / a2, gb[5] = (p1[0] - p0[0]) / a2;
+}
+
+/* The time levels [k, k + 1] of a transient scenario around t (plus the time shift, clamped to its
+   span), the weight w of level k + 1 and the rate 1/(t_{k+1} - t_k) (0 when clamped). */
+static void TimeBracket(BogazCurrent c, PetscReal t, PetscInt *k, PetscReal *w, PetscReal *rate)
+{
+  t += c->tshift;
+  if (t <= c->time[0]) *k = 0, *w = 0;
+  else if (t >= c->time[c->nlev - 1]) *k = c->nlev - 2, *w = 1;
+  else {
+    PetscInt lo = 0, hi = c->nlev - 1;
+    while (hi - lo > 1) {
+      PetscInt mid = (lo + hi) / 2;
+      if (c->time[mid] <= t) lo = mid;
+      else hi = mid;
+    }
+    *k    = lo;
+    *w    = (t - c->time[*k]) / (c->time[*k + 1] - c->time[*k]);
+    *rate = 1 / (c->time[*k + 1] - c->time[*k]);
+  }
+}
+
 int BogazCurrentSample(BogazCurrent c, PetscReal t, PetscReal x, PetscReal y, PetscInt *hint, PetscReal uv[2], PetscReal duv[6])
 {
   PetscReal       b[3], gb[6] = {0, 0, 0, 0, 0, 0}, w = 0, rate = 0, ua, va, ub, vb, gua[2], gva[2], gub[2], gvb[2];
@@ -269,29 +299,8 @@ int BogazCurrentSample(BogazCurrent c, PetscReal t, PetscReal x, PetscReal y, Pe
   if (hint) *hint = tri;
   v = &c->tri[3 * tri];
   e = &c->tedge[3 * tri];
-  if (duv) {
-    const PetscReal *p0 = &c->xy[2 * v[0]], *p1 = &c->xy[2 * v[1]], *p2 = &c->xy[2 * v[2]];
-    PetscReal        a2 = (p1[0] - p0[0]) * (p2[1] - p0[1]) - (p1[1] - p0[1]) * (p2[0] - p0[0]);
-    gb[0] = (p1[1] - p2[1]) / a2, gb[1] = (p2[0] - p1[0]) / a2;
-    gb[2] = (p2[1] - p0[1]) / a2, gb[3] = (p0[0] - p2[0]) / a2;
-    gb[4] = (p0[1] - p1[1]) / a2, gb[5] = (p1[0] - p0[0]) / a2;
-  }
-  if (c->kind == 2 && c->nlev > 1) {
-    t += c->tshift;
-    if (t <= c->time[0]) k = 0, w = 0;
-    else if (t >= c->time[c->nlev - 1]) k = c->nlev - 2, w = 1;
-    else {
-      PetscInt lo = 0, hi = c->nlev - 1;
-      while (hi - lo > 1) {
-        PetscInt mid = (lo + hi) / 2;
-        if (c->time[mid] <= t) lo = mid;
-        else hi = mid;
-      }
-      k    = lo;
-      w    = (t - c->time[k]) / (c->time[k + 1] - c->time[k]);
-      rate = 1 / (c->time[k + 1] - c->time[k]);
-    }
-  }
+  if (duv) BarycentricGradients(c, v, gb);
+  if (c->kind == 2 && c->nlev > 1) TimeBracket(c, t, &k, &w, &rate);
   P2(v, e, b, gb, c->u[k], c->ue[k], &ua, duv ? gua : NULL);
   P2(v, e, b, gb, c->v[k], c->ve[k], &va, duv ? gva : NULL);
   if (c->kind == 2 && c->nlev > 1) {
@@ -376,29 +385,10 @@ int BogazCurrentSampleDraught(BogazCurrent c, PetscReal t, PetscReal x, PetscRea
   if (hint) *hint = tri;
   v = &c->tri[3 * tri];
   e = &c->tedge[3 * tri];
-  {
-    const PetscReal *p0 = &c->xy[2 * v[0]], *p1 = &c->xy[2 * v[1]], *p2 = &c->xy[2 * v[2]];
-    PetscReal        a2 = (p1[0] - p0[0]) * (p2[1] - p0[1]) - (p1[1] - p0[1]) * (p2[0] - p0[0]);
-    gb[0] = (p1[1] - p2[1]) / a2, gb[1] = (p2[0] - p1[0]) / a2;
-    gb[2] = (p2[1] - p0[1]) / a2, gb[3] = (p0[0] - p2[0]) / a2;
-    gb[4] = (p0[1] - p1[1]) / a2, gb[5] = (p1[0] - p0[0]) / a2;
-  }
+  BarycentricGradients(c, v, gb);
   if (c->kind == 2 && c->nlev > 1) {
     two = 1;
-    t += c->tshift;
-    if (t <= c->time[0]) k = 0, w = 0;
-    else if (t >= c->time[c->nlev - 1]) k = c->nlev - 2, w = 1;
-    else {
-      PetscInt lo = 0, hi = c->nlev - 1;
-      while (hi - lo > 1) {
-        PetscInt mid = (lo + hi) / 2;
-        if (c->time[mid] <= t) lo = mid;
-        else hi = mid;
-      }
-      k    = lo;
-      w    = (t - c->time[k]) / (c->time[k + 1] - c->time[k]);
-      rate = 1 / (c->time[k + 1] - c->time[k]);
-    }
+    TimeBracket(c, t, &k, &w, &rate);
   }
   u1[0] = FieldJet(v, e, b, gb, k, w, rate, two, c->u, c->ue);
   u1[1] = FieldJet(v, e, b, gb, k, w, rate, two, c->v, c->ve);
