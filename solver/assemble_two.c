@@ -12,6 +12,8 @@
 /* Complex-step size: the derivative of an analytic point function f is Im f(x + i h) / h, exact to
    rounding for any h this small (no subtraction; Squire & Trapp 1998, SIAM Review 40). */
 #define CSTEP 1e-30
+/* Rate (1/s) at which the interface unknown of a vanished lower layer is held at the bed. */
+#define BED_PIN_RATE 1e-3
 
 typedef double complex Cx;
 
@@ -21,6 +23,12 @@ static PetscReal DensityRatio(SweSolver s) { return s->par.rho / s->par.rho_lowe
 /* SweLayerThickness in complex arithmetic, and its derivative (real). */
 static Cx        ThicknessC(PetscReal hmin, Cx d) { return hmin + 0.5 * ((d - hmin) + csqrt((d - hmin) * (d - hmin) + hmin * hmin)); }
 static PetscReal ThicknessDeriv(PetscReal hmin, PetscReal d) { return 0.5 * (1 + (d - hmin) / PetscSqrtReal((d - hmin) * (d - hmin) + hmin * hmin)); }
+static Cx        ThicknessDerivC(PetscReal hmin, Cx d) { return 0.5 * (1 + (d - hmin) / csqrt((d - hmin) * (d - hmin) + hmin * hmin)); }
+/* The interface the layers see, zeta' = S(zeta + h) - h: zeta where the lower layer is thick, never
+   below the bed by more than the lower layer's regularised minimum: the unknown zeta of a vanished lower
+   layer (the shallows, where the interface at rest is the bed) may sink below the bed without giving
+   the upper layer a thickness beyond the water column, H1 = S(eta - zeta') <= S(eta + h). */
+static Cx InterfaceC(PetscReal hmin, Cx zeta, PetscReal h) { return ThicknessC(hmin, zeta + h) - h; }
 
 /* The registered friction law k(s, H) extended to s + i ds, H + i dH to first order: all the complex
    step needs, since the law gives dk/ds and dk/dH. */
@@ -48,7 +56,8 @@ static void InteriorPhysics(SweSolver s, const Fixed *P, const Cx w[6], PetscBoo
 {
   const SweParams *p = &s->par;
   const PetscReal  r = DensityRatio(s), g = p->g, hmin = p->h_min;
-  Cx               h1 = ThicknessC(hmin, w[4] - w[5]), h2 = ThicknessC(hmin, w[5] + P->h), th = 1 - (hmin / h2) * (hmin / h2);
+  Cx               h2 = ThicknessC(hmin, w[5] + P->h), h1 = ThicknessC(hmin, w[4] - (h2 - P->h)), th = 1 - (hmin / h2) * (hmin / h2);
+  Cx               dz   = ThicknessDerivC(hmin, w[5] + P->h); /* grad zeta' = dz (grad zeta + grad h) - grad h */
   Cx               d[2] = {w[0] - w[2], w[1] - w[3]}, sp1, sp2, spi, k1, k2, ki;
 
   if (lin) sp1 = sp2 = spi = p->u_ref;
@@ -63,8 +72,9 @@ static void InteriorPhysics(SweSolver s, const Fixed *P, const Cx w[6], PetscBoo
   for (PetscInt c = 0; c < 2; c++) {
     Cx adv1 = adv_on ? w[0] * P->du[0][c][0] + w[1] * P->du[0][c][1] : 0, adv2 = adv_on ? w[2] * P->du[1][c][0] + w[3] * P->du[1][c][1] : 0;
     Cx cor1 = p->coriolis ? (c == 0 ? -p->f * w[1] : p->f * w[0]) : 0, cor2 = p->coriolis ? (c == 0 ? -p->f * w[3] : p->f * w[2]) : 0;
-    f0[c]     = adv1 + g * P->ge[c] + cor1 + (1 - th) * k1 * w[c] + ki * d[c] / h1 - s->tau[c] / (p->rho * h1) - P->Fm[c];
-    f0[2 + c] = adv2 + r * g * P->ge[c] + (1 - r) * g * P->gz[c] + cor2 + th * k2 * w[2 + c] - r * ki * d[c] / h2 - P->Fm[2 + c];
+    f0[c] = adv1 + g * P->ge[c] + cor1 + (1 - th) * k1 * w[c] + ki * d[c] / h1 - s->tau[c] / (p->rho * h1) - P->Fm[c];
+    f0[2 + c] =
+      adv2 + r * g * P->ge[c] + (1 - r) * g * (dz * (P->gz[c] + P->gh[c]) - P->gh[c]) + cor2 + th * k2 * w[2 + c] - r * ki * d[c] / h2 - P->Fm[2 + c];
     g1[c]     = -h1 * w[c];
     g1[2 + c] = -h2 * w[2 + c];
   }
@@ -92,12 +102,15 @@ static void ExactForcing(SweSolver s, PetscReal x, PetscReal y, Fixed *P)
   w[5] = e[1];
   InteriorPhysics(s, P, w, p->advection, PETSC_FALSE, f0, g1);
   for (PetscInt k = 0; k < 4; k++) P->Fm[k] = creal(f0[k]) - p->nu * lap[k];
-  dd[0] = e[0] - e[1];
-  dd[1] = e[1] + P->h;
-  for (PetscInt L = 0; L < 2; L++) H[L] = SweLayerThickness(p->h_min, dd[L]);
-  for (PetscInt d = 0; d < 2; d++) {
-    gH[0][d] = ThicknessDeriv(p->h_min, dd[0]) * (ge[d] - ge[2 + d]);
-    gH[1][d] = ThicknessDeriv(p->h_min, dd[1]) * (ge[2 + d] + P->gh[d]);
+  {
+    PetscReal zh = SweLayerThickness(p->h_min, e[1] + P->h) - P->h, dz = ThicknessDeriv(p->h_min, e[1] + P->h);
+    dd[0] = e[0] - zh;
+    dd[1] = e[1] + P->h;
+    for (PetscInt L = 0; L < 2; L++) H[L] = SweLayerThickness(p->h_min, dd[L]);
+    for (PetscInt d = 0; d < 2; d++) {
+      gH[0][d] = ThicknessDeriv(p->h_min, dd[0]) * (ge[d] - (dz * (ge[2 + d] + P->gh[d]) - P->gh[d]));
+      gH[1][d] = ThicknessDeriv(p->h_min, dd[1]) * (ge[2 + d] + P->gh[d]);
+    }
   }
   for (PetscInt L = 0; L < 2; L++) P->S[L] = H[L] * (gu[4 * L] + gu[4 * L + 3]) + u[2 * L] * gH[L][0] + u[2 * L + 1] * gH[L][1];
 }
@@ -168,8 +181,9 @@ static void BoundaryPhysics(SweSolver s, PetscReal h, const PetscReal n[2], Pets
 {
   const SweParams *p = &s->par;
   const PetscReal  r = DensityRatio(s), g = p->g, gp = (1 - r) * g;
-  Cx               H[2] = {ThicknessC(p->h_min, w[4] - w[5]), ThicknessC(p->h_min, w[5] + h)}, pr[2], un[2], sin_[2], zb = zbc, head[2];
-  PetscReal        Hbc[2] = {SweLayerThickness(p->h_min, ebc - zbc), SweLayerThickness(p->h_min, zbc + h)};
+  Cx zh = InterfaceC(p->h_min, w[5], h), H[2] = {ThicknessC(p->h_min, w[4] - zh), ThicknessC(p->h_min, w[5] + h)}, pr[2], un[2], sin_[2], zb = zbc,
+     head[2];
+  PetscReal Hbc[2] = {SweLayerThickness(p->h_min, ebc - zbc), SweLayerThickness(p->h_min, zbc + h)};
 
   for (PetscInt L = 0; L < 2; L++) {
     un[L]   = w[2 * L] * n[0] + w[2 * L + 1] * n[1];
@@ -193,7 +207,7 @@ static void BoundaryPhysics(SweSolver s, PetscReal h, const PetscReal n[2], Pets
   /* the upper layer [zeta, eta] against the basin, whose water below zb is the lower layer's: mean over
      the layer of max(zb - z, 0), times g (rho2 - rho1)/rho1 */
   {
-    Cx b = zb - w[5], m;
+    Cx b = zb - zh, m;
     if (creal(b) <= 0) m = 0;
     else if (creal(b) < creal(H[0])) m = b * b / (2 * H[0]);
     else m = b - H[0] / 2;
@@ -203,7 +217,7 @@ static void BoundaryPhysics(SweSolver s, PetscReal h, const PetscReal n[2], Pets
      the basin's r g ebc + (1 - r) g zb where the basin's interface lies above the layer's; half the layer's
      thickness where it lies below the floor: the exit of a dense layer into light water) */
   {
-    Cx a = w[5] - zb, m;
+    Cx a = zh - zb, m;
     if (creal(a) <= 0) m = a;
     else if (creal(a) < creal(H[1])) m = a - a * a / (2 * H[1]);
     else m = H[1] / 2;
@@ -285,10 +299,10 @@ static void Interior2(SweSolver s, const Elem2 *E, PetscReal Re[N2], PetscReal *
   for (PetscInt q = 0; q < BOGAZ_TRI_QUAD_NPOINTS; q++) {
     const PetscReal *l = BogazTriQuadPoints[q];
     const PetscReal  W = BogazTriQuadWeights[q] * E->A;
-    PetscReal        phi[6], dphi[6][2], u[4] = {0, 0, 0, 0}, ud[4] = {0, 0, 0, 0}, eta = 0, zeta = 0, etad = 0, zetad = 0, D[8][6], dH[2][2];
-    Fixed            P;
-    Cx               w[6], f0[4], g1[4];
-    InteriorCtx      ctx;
+    PetscReal   phi[6], dphi[6][2], u[4] = {0, 0, 0, 0}, ud[4] = {0, 0, 0, 0}, eta = 0, zeta = 0, etad = 0, zetad = 0, D[8][6], dH[2][2], pin, dpin;
+    Fixed       P;
+    Cx          w[6], f0[4], g1[4];
+    InteriorCtx ctx;
 
     PetscMemzero(&P, sizeof(P));
     BogazP2Basis(l, E->gl, phi, dphi);
@@ -327,10 +341,20 @@ static void Interior2(SweSolver s, const Elem2 *E, PetscReal Re[N2], PetscReal *
     w[5] = zeta;
     InteriorPhysics(s, &P, w, adv_on, s->linearised, f0, g1);
     /* the layers' thicknesses in eta and zeta: H1 = S(eta - zeta), H2 = S(zeta + h) */
-    dH[0][0] = ThicknessDeriv(p->h_min, eta - zeta);
-    dH[0][1] = -dH[0][0];
     dH[1][0] = 0;
-    dH[1][1] = ThicknessDeriv(p->h_min, zeta + P.h);
+    dH[1][1] = ThicknessDeriv(p->h_min, zeta + P.h); /* also d zeta' / d zeta */
+    dH[0][0] = ThicknessDeriv(p->h_min, eta - (SweLayerThickness(p->h_min, zeta + P.h) - P.h));
+    dH[0][1] = -dH[0][0] * dH[1][1];
+    {
+      /* the unknown zeta of a vanished lower layer, which its continuity no longer determines (dH2/dzeta
+         -> 0 below the bed), relaxed to the interface the layers see at the rate BED_PIN_RATE where it
+         lies below the bed: pin = rate sigma (zeta - zeta'), sigma = (1 - tanh((zeta + h)/h_min))/2
+         (e^-40 where the lower layer is 10 m thick) */
+      PetscReal d = zeta + P.h, th = PetscTanhReal(d / p->h_min), sg = 0.5 * (1 - th), dsg = -0.5 * (1 - th * th) / p->h_min;
+      PetscReal e = zeta - (SweLayerThickness(p->h_min, d) - P.h);
+      pin         = BED_PIN_RATE * sg * e;
+      dpin        = BED_PIN_RATE * (dsg * e + sg * (1 - dH[1][1]));
+    }
     for (PetscInt a = 0; a < 6; a++)
       for (PetscInt L = 0; L < 2; L++)
         for (PetscInt c = 0; c < 2; c++)
@@ -338,8 +362,9 @@ static void Interior2(SweSolver s, const Elem2 *E, PetscReal Re[N2], PetscReal *
             W * (phi[a] * (ud[2 * L + c] + creal(f0[2 * L + c])) + nu * (dphi[a][0] * P.du[L][c][0] + dphi[a][1] * P.du[L][c][1]));
     for (PetscInt L = 0; L < 2; L++)
       for (PetscInt i = 0; i < 3; i++)
-        Re[24 + 3 * L + i] +=
-          W * sc * (E->gl[i][0] * creal(g1[2 * L]) + E->gl[i][1] * creal(g1[2 * L + 1]) + l[i] * (dH[L][0] * etad + dH[L][1] * zetad - P.S[L]));
+        Re[24 + 3 * L + i] += W * sc *
+                              (E->gl[i][0] * creal(g1[2 * L]) + E->gl[i][1] * creal(g1[2 * L + 1]) +
+                               l[i] * (dH[L][0] * etad + dH[L][1] * zetad - P.S[L] + (L ? pin : 0)));
     if (!Je) continue;
     ctx.P      = &P;
     ctx.adv_on = adv_on;
@@ -364,14 +389,14 @@ static void Interior2(SweSolver s, const Elem2 *E, PetscReal Re[N2], PetscReal *
         for (PetscInt k = 0; k < 4; k++) {
           PetscInt L = k / 2, c = k % 2;
           Je[(4 * a + k) * N2 + 24 + j] += W * phi[a] * (D[k][4] * l[j] + ce[L] * E->gl[j][c]);
-          Je[(4 * a + k) * N2 + 27 + j] += W * phi[a] * (D[k][5] * l[j] + cz[L] * E->gl[j][c]);
+          Je[(4 * a + k) * N2 + 27 + j] += W * phi[a] * (D[k][5] * l[j] + cz[L] * dH[1][1] * E->gl[j][c]);
         }
       for (PetscInt L = 0; L < 2; L++)
         for (PetscInt i = 0; i < 3; i++) {
           Je[(24 + 3 * L + i) * N2 + 24 + j] +=
             W * sc * (E->gl[i][0] * D[4 + 2 * L][4] + E->gl[i][1] * D[4 + 2 * L + 1][4] + shift * l[i] * dH[L][0]) * l[j];
           Je[(24 + 3 * L + i) * N2 + 27 + j] +=
-            W * sc * (E->gl[i][0] * D[4 + 2 * L][5] + E->gl[i][1] * D[4 + 2 * L + 1][5] + shift * l[i] * dH[L][1]) * l[j];
+            W * sc * (E->gl[i][0] * D[4 + 2 * L][5] + E->gl[i][1] * D[4 + 2 * L + 1][5] + l[i] * (shift * dH[L][1] + (L ? dpin : 0))) * l[j];
         }
     }
   }
@@ -419,7 +444,7 @@ static void Boundary2(SweSolver s, const Elem2 *E, PetscInt kk, PetscInt tag, Pe
           Re[4 * a + k] -= W * nu * (gu[4 * L + 2 * c] * ctx.n[0] + gu[4 * L + 2 * c + 1] * ctx.n[1]) * phi[a];
         }
       ctx.ebc = e[0];
-      ctx.zbc = e[1];
+      ctx.zbc = SweLayerThickness(p->h_min, e[1] + h) - h; /* the exact interface as the layers see it */
       for (PetscInt L = 0; L < 2; L++) {
         PetscReal un = ue[2 * L] * ctx.n[0] + ue[2 * L + 1] * ctx.n[1];
         ctx.hx[L]    = adv_on ? 0.5 * (1 - PetscTanhReal(un / INFLOW_EPS)) * 0.5 * (ue[2 * L] * ue[2 * L] + ue[2 * L + 1] * ue[2 * L + 1]) : 0;

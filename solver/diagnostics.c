@@ -32,7 +32,11 @@ static void PointState(SweSolver s, const PetscScalar *x, PetscInt t, const Pets
   }
   if (!H) return;
   if (s->nl == 1) s->column(&s->par, h, eta, H, &dHe, &dHh);
-  else *H = SweLayerThickness(s->par.h_min, L == 0 ? eta - zeta : zeta + h);
+  else {
+    PetscReal HL[2];
+    SweLayerThicknesses(s->par.h_min, eta, zeta, h, HL);
+    *H = HL[L];
+  }
 }
 
 static PetscBool SegmentsCross(const PetscReal *a, const PetscReal *b, const PetscReal *c, const PetscReal *d)

@@ -85,6 +85,16 @@ PetscErrorCode SweAssemble_Private(SweSolver s, Vec X, Vec Xdot, Vec F, Mat J);
 void SweElementTwoLayer_Private(SweSolver s, PetscInt t, const PetscScalar *X, const PetscScalar *Xd, PetscInt idx[], PetscReal Re[], PetscReal *Je);
 /* The state at rest: zero velocity and surface, the interface (two layers) at its start-up depth. */
 PetscErrorCode SweRestState_Private(SweSolver s, Vec U);
+/* The two layers' thicknesses (m) at surface eta, interface unknown zeta and depth h: H2 = S(zeta + h),
+   H1 = S(eta - zeta') with zeta' = H2 - h the interface the layers see (zeta where the lower layer is
+   thick, at the bed plus the lower layer's regularised minimum where it vanishes), so that H1 never
+   exceeds the water column. The kernels' complex form is assemble_two.c's. */
+static inline void SweLayerThicknesses(PetscReal hmin, PetscReal eta, PetscReal zeta, PetscReal h, PetscReal H[2])
+{
+  H[1] = SweLayerThickness(hmin, zeta + h);
+  H[0] = SweLayerThickness(hmin, eta - (H[1] - h));
+}
+
 /* Interface elevation (m) at rest at depth h: -min(upper_thickness, h). */
 static inline PetscReal SweInterfaceAtRest(const SweParams *p, PetscReal h) { return -PetscMin(p->upper_thickness, h); }
 PetscErrorCode          SweRegisterAll_Private(void);

@@ -761,13 +761,15 @@ static PetscErrorCode SolveSteadyOnce(SweSolver s, SweGuess guess, PetscBool *co
 
 /* Two layers from rest: pseudo-transient continuation (Kelley & Keyes 1998, SIAM J. Numer. Anal. 35):
    backward-Euler steps (M/dt + J) dU = -F(U) of the layers' own transient, the step dt growing by
-   switched evolution relaxation, dt_{k+1} = dt_k |F_k| / |F_{k+1}| (at most 4x a step), until it is
-   Newton's (dt -> infinity). From rest the two basins' waters have to exchange along the whole
-   channel through hydraulic controls at its ends: plain Newton does not reach that state, while the
-   pseudo-time steps follow the gravity currents the exchange starts as. A step that raises the residual
-   more than tenfold or leaves a non-finite one is retried with dt / 4. The first dt is the time a
-   long wave takes across a tenth of the mean element (-swe_ptc_dt0 overrides), and steps stop after
-   -swe_ptc_max_steps. Newton's tolerance as SolveSteadyOnce's (relative to the residual at rest). */
+   switched evolution relaxation, dt_{k+1} = dt_k |F_k| / |F_{k+1}|, held between 1x and 2x a step (a
+   residual that rises in the transient keeps dt; faster growth let a through-flow channel run away),
+   until it is Newton's (dt -> infinity). From rest the two basins' waters have to exchange along the
+   whole channel through hydraulic controls at its ends: plain Newton does not reach that state, while
+   the pseudo-time steps follow the gravity currents the exchange starts as. A step that raises the
+   residual more than tenfold or leaves a non-finite one is retried with dt / 4. The first dt is
+   -swe_ptc_dt0 (10 s), and steps stop after -swe_ptc_max_steps. Newton's tolerance as SolveSteadyOnce's
+   (relative to the residual at rest). Manufactured solutions too: Newton from the linearised start
+   stalled on one of their levels once the interface the layers see was clamped at the bed. */
 static PetscErrorCode SolveTwoLayerPseudo(SweSolver s, SweGuess guess, PetscBool *converged)
 {
   Vec                U0, Z, dU;
@@ -813,7 +815,7 @@ static PetscErrorCode SolveTwoLayerPseudo(SweSolver s, SweGuess guess, PetscBool
       continue;
     }
     if (s->nhist < (PetscInt)(sizeof(s->hist) / sizeof(s->hist[0]))) s->hist[s->nhist++] = fnew;
-    dt *= PetscMin(4, PetscMax(1.25, fn / fnew));
+    dt *= PetscMin(2, PetscMax(1, fn / fnew));
     fn = fnew;
     PetscCall(PetscInfo(s->snes, "two-layer pseudo-time step %" PetscInt_FMT ": dt %g s, |F| %g\n", steps, (double)dt, (double)fn));
   }
@@ -835,8 +837,7 @@ PetscErrorCode SweSolverSolveSteady(SweSolver s, SweGuess guess, PetscBool *conv
 {
   PetscFunctionBegin;
   PetscCall(SweSolverSetUp(s));
-  /* (a manufactured solution's forcing holds at the full density difference only) */
-  if (s->nl == 2 && !s->exact2) PetscCall(SolveTwoLayerPseudo(s, guess, converged));
+  if (s->nl == 2) PetscCall(SolveTwoLayerPseudo(s, guess, converged));
   else PetscCall(SolveSteadyOnce(s, guess, converged));
   PetscFunctionReturn(0);
 }

@@ -173,7 +173,7 @@ static PetscErrorCode MMSLevel(PetscInt lev, PetscReal *eu, PetscReal *ee, Petsc
   PetscCall(SweSolverSetWind(s, 10, 30));
   PetscCall(SweSolverSetExactTwoLayer(s, Exact2, NULL));
   PetscCall(SweSolverSolveSteady(s, SWE_GUESS_LINEAR, &conv));
-  EXPECT(conv, "two-layer MMS level %" PetscInt_FMT ": Newton did not converge", lev);
+  EXPECT(conv, "two-layer MMS level %" PetscInt_FMT ": the pseudo-time solve did not converge", lev);
   PetscCall(SweSolverGetSolveInfo(s, its, NULL, NULL, NULL));
   for (PetscInt k = 0; k < 10; k++) PetscCall(PetscMalloc1(k % 5 < 3 ? nv : ne, &f[k]));
   PetscCall(SweSolverGetFields(s, f[0], f[1], f[2], f[3], f[4]));
@@ -220,7 +220,7 @@ static PetscErrorCode MMS(void)
     h[l] = 1.0 / (2 << l);
     PetscCall(MMSLevel(l, &eu[l], &ee[l], &ez[l], &its));
     PetscCall(PetscPrintf(PETSC_COMM_WORLD,
-                          "two-layer MMS h = H/%d: relative L2 errors: u %.3e, eta %.3e, zeta %.3e (%" PetscInt_FMT " Newton iterations)\n", 2 << l,
+                          "two-layer MMS h = H/%d: relative L2 errors: u %.3e, eta %.3e, zeta %.3e (%" PetscInt_FMT " pseudo-time steps)\n", 2 << l,
                           (double)eu[l], (double)ee[l], (double)ez[l], its));
   }
   ou = SweTestOrder(3, h + 1, eu + 1);
