@@ -246,6 +246,21 @@ static inline void P2(const PetscInt *v, const PetscInt *e, const PetscReal b[3]
   *val = BogazP2Evaluate(b, (const PetscReal(*)[2])gb, f, fm, grad);
 }
 
+/* The triangle holding (x, y) with its barycentric coordinates b (hint updated), or -1 with the current
+   and its rates zeroed (outside the mesh). */
+static PetscInt LocateOrZero(BogazCurrent c, PetscReal x, PetscReal y, PetscInt *hint, PetscReal b[3], PetscReal uv[2], PetscReal duv[6])
+{
+  PetscInt tri = BogazLocatorFind(c->loc, x, y, hint ? *hint : -1, b);
+  if (tri < 0) {
+    uv[0] = uv[1] = 0;
+    if (duv)
+      for (int i = 0; i < 6; i++) duv[i] = 0;
+    return -1;
+  }
+  if (hint) *hint = tri;
+  return tri;
+}
+
 /* Gradients of the barycentric coordinates of triangle v: gb[2 j + d] = d lambda_j / d x_d. */
 static void BarycentricGradients(BogazCurrent c, const PetscInt *v, PetscReal gb[6])
 {
@@ -289,14 +304,8 @@ int BogazCurrentSample(BogazCurrent c, PetscReal t, PetscReal x, PetscReal y, Pe
       for (int i = 0; i < 6; i++) duv[i] = 0;
     return 0;
   }
-  tri = BogazLocatorFind(c->loc, x, y, hint ? *hint : -1, b);
-  if (tri < 0) {
-    uv[0] = uv[1] = 0;
-    if (duv)
-      for (int i = 0; i < 6; i++) duv[i] = 0;
-    return -1;
-  }
-  if (hint) *hint = tri;
+  tri = LocateOrZero(c, x, y, hint, b, uv, duv);
+  if (tri < 0) return -1;
   v = &c->tri[3 * tri];
   e = &c->tedge[3 * tri];
   if (duv) BarycentricGradients(c, v, gb);
@@ -375,14 +384,8 @@ int BogazCurrentSampleDraught(BogazCurrent c, PetscReal t, PetscReal x, PetscRea
 
   /* a single-layer or uniform current, or no hull below the surface: the surface current */
   if (c->kind == 0 || c->nlayer != 2 || !(draught > 0)) return BogazCurrentSample(c, t, x, y, hint, uv, duv);
-  tri = BogazLocatorFind(c->loc, x, y, hint ? *hint : -1, b);
-  if (tri < 0) {
-    uv[0] = uv[1] = 0;
-    if (duv)
-      for (int i = 0; i < 6; i++) duv[i] = 0;
-    return -1;
-  }
-  if (hint) *hint = tri;
+  tri = LocateOrZero(c, x, y, hint, b, uv, duv);
+  if (tri < 0) return -1;
   v = &c->tri[3 * tri];
   e = &c->tedge[3 * tri];
   BarycentricGradients(c, v, gb);
