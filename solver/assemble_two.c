@@ -156,9 +156,9 @@ static Cx CriticalThickness(PetscReal gp, PetscReal hmin, Cx qx, Cx qo, Cx D)
     else hi = mid;
   }
   {
-    PetscReal hr = 0.5 * (lo + hi), G = Froude2(gp, qx2, qo2, Dr, hr, &dG);
+    PetscReal hr = 0.5 * (lo + hi);
     Cx        ho = D - hr, Gc = (qx * qx / (hr * hr * hr) + qo * qo / (ho * ho * ho)) / gp;
-    (void)G;
+    (void)Froude2(gp, qx2, qo2, Dr, hr, &dG); /* its derivative at the root */
     return hr - (Gc - 1) / dG;
   }
 }

@@ -3,7 +3,8 @@
 test_inc = include_directories('..')
 foreach t : ['test_steady', 'test_mms', 'test_two_layer']
   exe = executable(t, t + '.c', dependencies : bogaz_solver_dep, include_directories : test_inc)
-  test(t, exe, suite : ['solver', 'unit'], workdir : meson.current_build_dir(), timeout : 120)
+  # the two-layer test's pseudo-time solves take about 100 s under the sanitizers
+  test(t, exe, suite : ['solver', 'unit'], workdir : meson.current_build_dir(), timeout : t == 'test_two_layer' ? 360 : 120)
 endforeach
 
 test_tool = executable('test_tool', 'test_tool.c', dependencies : bogaz_solver_dep, include_directories : test_inc)
@@ -51,6 +52,6 @@ swe_test_event = custom_target('swe-test-event',
   command : [swe_solve, '--resolution', '150', '--column', 'upper-layer:15', '--event', '@INPUT@', '--out', '@OUTPUT0@'],
   build_by_default : false)
 
-# two-layer lock exchange against Armi & Farmer (four steady solves; not in the unit suite, which CI reruns under the sanitizers)
+# two-layer channels: a through-flow and the lock exchange against Armi & Farmer (four steady solves; not in the unit suite, which CI reruns under the sanitizers)
 test_exchange = executable('test_exchange', 'test_exchange.c', dependencies : bogaz_solver_dep, include_directories : test_inc)
 test('test_exchange', test_exchange, suite : ['solver'], workdir : meson.current_build_dir(), timeout : 300)

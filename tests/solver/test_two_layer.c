@@ -313,71 +313,10 @@ static PetscErrorCode ScenarioFile(void)
   PetscFunctionReturn(0);
 }
 
-/* ---------------------------------------------------------------- through-flow */
-
-static PetscReal ContractionWidth(PetscReal x, PetscReal y, void *ctx)
-{
-  PetscReal s = x / 10000 - 1;
-  (void)y;
-  (void)ctx;
-  return 1000 + 2000 * s * s;
-}
-static PetscReal FlatDepth(PetscReal x, PetscReal y, void *ctx)
-{
-  (void)x;
-  (void)y;
-  (void)ctx;
-  return 20;
-}
-
-/* Two layers driven south by delta eta = 0.1 m through a 20 km channel with a contraction, both basins
-   with their interface 10 m down: the pseudo-time steady solve from rest converges, and each layer's
-   residual-consistent flux is the same through three sections (continuity per layer). */
-static PetscErrorCode ThroughFlow(void)
-{
-  BogazMesh mesh;
-  SweSolver s;
-  PetscBool ok;
-  PetscReal q[2][3], x[3] = {4000, 10000, 16000};
-  PetscInt  its;
-
-  PetscFunctionBegin;
-  PetscCall(ChannelMesh(20000, 3000, 80, 6, ContractionWidth, FlatDepth, NULL, &mesh));
-  PetscCall(SweSolverCreate(PETSC_COMM_WORLD, mesh, &s));
-  PetscCall(SweSolverSetColumn(s, "two-layer", 10));
-  s->par.coriolis              = PETSC_FALSE;
-  s->par.interface_depth_north = 10;
-  s->par.interface_depth_south = 10;
-  PetscCall(SweSolverSetDeltaEta(s, 0.1, 0));
-  PetscCall(SweSolverSolveSteady(s, SWE_GUESS_ZERO, &ok));
-  PetscCall(SweSolverGetSolveInfo(s, &its, NULL, NULL, NULL));
-  EXPECT(ok, "two-layer through-flow: the pseudo-time solve did not converge (%" PetscInt_FMT " steps)", its);
-  for (PetscInt L = 0; L < 2; L++)
-    for (PetscInt k = 0; k < 3; k++) {
-      PetscReal line[4] = {x[k], -2000, x[k], 2000};
-      PetscCall(SweSolverComputeLineFluxLayer(s, L, 2, line, &q[L][k]));
-    }
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD,
-                        "two-layer through-flow (delta eta 0.1 m, %" PetscInt_FMT
-                        " pseudo-time steps): upper %.2f %.2f %.2f, lower %.2f %.2f %.2f m3/s\n",
-                        its, (double)q[0][0], (double)q[0][1], (double)q[0][2], (double)q[1][0], (double)q[1][1], (double)q[1][2]));
-  for (PetscInt L = 0; L < 2; L++) {
-    EXPECT(q[L][1] > 100, "two-layer through-flow: layer %" PetscInt_FMT " flux %g m3/s is not southward", L, (double)q[L][1]);
-    for (PetscInt k = 0; k < 3; k += 2)
-      EXPECT(PetscAbsReal(q[L][k] - q[L][1]) <= 1e-6 * PetscAbsReal(q[L][1]),
-             "two-layer through-flow: layer %" PetscInt_FMT " flux %g at x = %g, %g at the middle", L, (double)q[L][k], (double)x[k],
-             (double)q[L][1]);
-  }
-  PetscCall(SweSolverDestroy(&s));
-  PetscCall(BogazMeshDestroy(&mesh));
-  PetscFunctionReturn(0);
-}
-
 static PetscErrorCode Run(void)
 {
   PetscFunctionBegin;
   PetscCall(CheckJacobian());
-  PetscCall(ThroughFlow());
   PetscCall(ScenarioFile());
   PetscCall(MMS());
   PetscFunctionReturn(0);
