@@ -233,18 +233,12 @@ static void BoundaryEdge(SweSolver s, const Elem *E, PetscInt kk, PetscInt tag, 
   const SweParams *p = &s->par;
   const PetscReal  g = p->g, nu = p->nu, sc = s->sc;
   const PetscBool  adv_on = (PetscBool)(p->advection && !s->linearised);
-  PetscInt         k1 = (kk + 1) % 3, k2 = (kk + 2) % 3;
-  PetscReal        dx = E->xv[k2][0] - E->xv[k1][0], dy = E->xv[k2][1] - E->xv[k1][1], len = PetscSqrtReal(dx * dx + dy * dy), n[2];
+  PetscReal        len, n[2];
 
-  n[0] = dy / len;
-  n[1] = -dx / len;
+  SweEdgeNormal(E->xv, kk, n, &len);
   for (PetscInt q = 0; q < BOGAZ_EDGE_QUAD_NPOINTS; q++) {
     PetscReal l[3], phi[6], u[2] = {0, 0}, eta = 0, h = 0, H, dHe, dHh, W = BogazEdgeQuadWeights[q] * len, un, x, y;
-    l[kk] = 0;
-    l[k1] = 1 - BogazEdgeQuadPoints[q];
-    l[k2] = BogazEdgeQuadPoints[q];
-    x     = l[0] * E->xv[0][0] + l[1] * E->xv[1][0] + l[2] * E->xv[2][0];
-    y     = l[0] * E->xv[0][1] + l[1] * E->xv[1][1] + l[2] * E->xv[2][1];
+    SweEdgeQuadPoint(E->xv, kk, q, l, &x, &y);
     BogazP2Basis(l, NULL, phi, NULL);
     for (PetscInt a = 0; a < 6; a++)
       for (PetscInt c = 0; c < 2; c++) u[c] += E->Ue[2 * a + c] * phi[a];

@@ -409,22 +409,16 @@ static void Boundary2(SweSolver s, const Elem2 *E, PetscInt kk, PetscInt tag, Pe
   const SweParams *p  = &s->par;
   const PetscReal  nu = p->nu, sc = s->sc;
   const PetscBool  adv_on = (PetscBool)(p->advection && !s->linearised);
-  PetscInt         k1 = (kk + 1) % 3, k2 = (kk + 2) % 3;
-  PetscReal        dx = E->xv[k2][0] - E->xv[k1][0], dy = E->xv[k2][1] - E->xv[k1][1], len = PetscSqrtReal(dx * dx + dy * dy);
+  PetscReal        len;
   BoundaryCtx      ctx;
 
-  ctx.n[0]    = dy / len;
-  ctx.n[1]    = -dx / len;
+  SweEdgeNormal(E->xv, kk, ctx.n, &len);
   ctx.adv_on  = adv_on;
   ctx.control = (PetscBool)!s->exact2;
   for (PetscInt q = 0; q < BOGAZ_EDGE_QUAD_NPOINTS; q++) {
     PetscReal l[3], phi[6], u[4] = {0, 0, 0, 0}, eta = 0, zeta = 0, h = 0, W = BogazEdgeQuadWeights[q] * len, x, y, D[6][6];
     Cx        w[6], fb[4], gb[2];
-    l[kk] = 0;
-    l[k1] = 1 - BogazEdgeQuadPoints[q];
-    l[k2] = BogazEdgeQuadPoints[q];
-    x     = l[0] * E->xv[0][0] + l[1] * E->xv[1][0] + l[2] * E->xv[2][0];
-    y     = l[0] * E->xv[0][1] + l[1] * E->xv[1][1] + l[2] * E->xv[2][1];
+    SweEdgeQuadPoint(E->xv, kk, q, l, &x, &y);
     BogazP2Basis(l, NULL, phi, NULL);
     for (PetscInt a = 0; a < 6; a++)
       for (PetscInt k = 0; k < 4; k++) u[k] += E->Ue[4 * a + k] * phi[a];

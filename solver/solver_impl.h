@@ -104,6 +104,25 @@ PetscErrorCode          SweGetColumn_Private(const char name[], SweColumnFn *fn)
    without crossing the line. */
 PetscErrorCode SweLineIndicator_Private(SweSolver s, PetscInt n, const PetscReal xy[], PetscReal chi[]);
 
+/* The edge of a triangle (vertices xv) opposite its local vertex kk: its outward unit normal and length. */
+static inline void SweEdgeNormal(const PetscReal xv[3][2], PetscInt kk, PetscReal n[2], PetscReal *len)
+{
+  PetscInt  k1 = (kk + 1) % 3, k2 = (kk + 2) % 3;
+  PetscReal dx = xv[k2][0] - xv[k1][0], dy = xv[k2][1] - xv[k1][1];
+  *len = PetscSqrtReal(dx * dx + dy * dy);
+  n[0] = dy / *len;
+  n[1] = -dx / *len;
+}
+/* The barycentric coordinates l and the position (x, y) of that edge's quadrature point q. */
+static inline void SweEdgeQuadPoint(const PetscReal xv[3][2], PetscInt kk, PetscInt q, PetscReal l[3], PetscReal *x, PetscReal *y)
+{
+  l[kk]           = 0;
+  l[(kk + 1) % 3] = 1 - BogazEdgeQuadPoints[q];
+  l[(kk + 2) % 3] = BogazEdgeQuadPoints[q];
+  *x              = l[0] * xv[0][0] + l[1] * xv[1][0] + l[2] * xv[2][0];
+  *y              = l[0] * xv[0][1] + l[1] * xv[1][1] + l[2] * xv[2][1];
+}
+
 /* Triangle t's P2 nodes (vertices, then nv + the edge opposite each), vertex coordinates, gradients of the
    barycentric coordinates, area, vertex depths and the depth's P1 gradient (assemble.c). */
 void SweTriangleGeometry(SweSolver s, PetscInt t, PetscInt node[6], PetscReal xv[3][2], PetscReal gl[3][2], PetscReal *A, PetscReal hv[3],
