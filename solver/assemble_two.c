@@ -172,10 +172,11 @@ static Cx CriticalThickness(PetscReal gp, PetscReal hmin, Cx qx, Cx qo, Cx D)
    control (the basins' conditions, not a manufactured solution's): exit control (Armi & Farmer 1986).
    An outflowing layer leaves with at least its critical thickness: where the basin holds less of it
    than that (a dense layer spilling into a basin without dense water at that depth, a light one into
-   one without light water), the face's interface is held at the critical one instead of the basin's,
-   and the inflowing layer under or over it loses the basin's head there (the energy the spreading
-   layer loses beyond the exit), so the face is critical; otherwise the basin's interface holds. The
-   interface is set through the lower layer's pressure, the only one it enters. */
+   one without light water), the face's interface is held at the critical one instead of the basin's
+   (through the lower layer's pressure, the only one the interface enters); otherwise the basin's
+   interface holds. Where an upper layer leaves so over a lower one coming in, the lower layer's
+   Bernoulli from the basin is held through the level the face is held at (the upper layer's pressure)
+   instead of through its own head term. */
 static void BoundaryPhysics(SweSolver s, PetscReal h, const PetscReal n[2], PetscReal ebc, PetscReal zbc, const PetscReal hx[2], PetscBool adv_on,
                             PetscBool control, const Cx w[6], Cx fb[4], Cx gb[2])
 {
@@ -190,19 +191,19 @@ static void BoundaryPhysics(SweSolver s, PetscReal h, const PetscReal n[2], Pets
     sin_[L] = 0.5 * (1 - ctanh(un[L] / INFLOW_EPS));
     head[L] = sin_[L];
   }
-  Cx eb = ebc, on[2] = {0, 0};
+  Cx eb = ebc, on = 0;
   if (control) {
     for (PetscInt L = 0; L < 2; L++) {
       /* layer L outflowing (weight 1 - sin_[L]) leaves with he >= its critical thickness hc */
       Cx hc = CriticalThickness(gp, p->h_min, H[L] * un[L], H[1 - L] * un[1 - L], H[0] + H[1]), he = SMax(Hbc[L], hc, p->h_min);
-      on[L] = (1 - sin_[L]) * 0.5 * (1 + ctanh((hc - Hbc[L]) / p->h_min)); /* the exit is controlled */
+      if (L == 0) on = (1 - sin_[0]) * 0.5 * (1 + ctanh((hc - Hbc[0]) / p->h_min)); /* the upper layer's exit is controlled */
       zb += (1 - sin_[L]) * ((L == 0 ? ebc - he : he - h) - zbc);
     }
     /* an upper layer leaving under control over a lower one coming in: the lower layer's Bernoulli from the
        basin, r g eta + g' zeta + |u2|^2/2 = r g ebc + g' zbc, held at the critical interface zb through the
        level the face is held at (the upper layer's pressure), the interface through the lower layer's */
-    eb += on[0] * (gp * (zbc - zb) - (adv_on ? 0.5 * (w[2] * w[2] + w[3] * w[3]) : 0)) / (r * g);
-    head[1] *= 1 - on[0];
+    eb += on * (gp * (zbc - zb) - (adv_on ? 0.5 * (w[2] * w[2] + w[3] * w[3]) : 0)) / (r * g);
+    head[1] *= 1 - on;
   }
   /* the upper layer [zeta, eta] against the basin, whose water below zb is the lower layer's: mean over
      the layer of max(zb - z, 0), times g (rho2 - rho1)/rho1 */
