@@ -703,6 +703,18 @@ static PetscErrorCode SetUpP2P1(SweSolver s)
 
 /* ------------------------------------------------------------ steady solve */
 
+/* The state at rest Z, its residual left in s->F, and Newton's absolute tolerance from it: the residual
+   at rest measures the forcing, and a steady solve converges to rtol_ref of it (or the user's atol). */
+static PetscErrorCode RestReference(SweSolver s, Vec Z, PetscReal *ref)
+{
+  PetscFunctionBegin;
+  PetscCall(SweRestState_Private(s, Z));
+  PetscCall(SweAssemble_Private(s, Z, NULL, s->F, NULL));
+  PetscCall(VecNorm(s->F, NORM_2, ref));
+  s->atol_steady = PetscMax(PetscMax(s->atol_user, s->rtol_ref * *ref), 1e-250);
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode SolveSteadyOnce(SweSolver s, SweGuess guess, PetscBool *converged)
 {
   Vec                 U0, Z;
@@ -717,10 +729,7 @@ static PetscErrorCode SolveSteadyOnce(SweSolver s, SweGuess guess, PetscBool *co
   PetscCall(VecDuplicate(s->U, &U0));
   PetscCall(VecDuplicate(s->U, &Z));
   PetscCall(VecCopy(s->U, U0));
-  /* the residual of the state at rest measures the forcing; Newton's tolerance is relative to it */
-  PetscCall(SweRestState_Private(s, Z));
-  PetscCall(SweAssemble_Private(s, Z, NULL, s->F, NULL));
-  PetscCall(VecNorm(s->F, NORM_2, &ref));
+  PetscCall(RestReference(s, Z, &ref));
   PetscCall(SNESGetKSP(s->snes, &ksp));
   if (guess == SWE_GUESS_ZERO) PetscCall(VecCopy(Z, s->U));
   else if (guess == SWE_GUESS_LINEAR) {
@@ -739,7 +748,6 @@ static PetscErrorCode SolveSteadyOnce(SweSolver s, SweGuess guess, PetscBool *co
     else PetscCall(VecAYPX(s->U, -1, Z)); /* U = Z - J^-1 F(Z) about the rest state with its interface */
     s->nlu++;
   }
-  s->atol_steady = PetscMax(PetscMax(s->atol_user, s->rtol_ref * ref), 1e-250);
   PetscCall(SNESSetTolerances(s->snes, s->atol_steady, s->rtol_user, 0, s->maxit, PETSC_DEFAULT));
   PetscCall(SNESSolve(s->snes, NULL, s->U));
   PetscCall(SNESGetConvergedReason(s->snes, &reason));
@@ -772,7 +780,7 @@ static PetscErrorCode SolveSteadyOnce(SweSolver s, SweGuess guess, PetscBool *co
    stalled on one of their levels once the interface the layers see was clamped at the bed. */
 static PetscErrorCode SolveTwoLayerPseudo(SweSolver s, SweGuess guess, PetscBool *converged)
 {
-  Vec                U0, Z, dU;
+  Vec                U0, Z, dU, Fn;
   KSP                ksp;
   KSPConvergedReason kr;
   PetscReal          ref, fn, fnew, dt = s->ptc_dt0;
@@ -783,15 +791,16 @@ static PetscErrorCode SolveTwoLayerPseudo(SweSolver s, SweGuess guess, PetscBool
   PetscCall(VecDuplicate(s->U, &U0));
   PetscCall(VecDuplicate(s->U, &Z));
   PetscCall(VecDuplicate(s->U, &dU));
+  PetscCall(VecDuplicate(s->U, &Fn));
   PetscCall(VecCopy(s->U, U0));
   s->transient = PETSC_FALSE;
-  PetscCall(SweRestState_Private(s, Z));
-  PetscCall(SweAssemble_Private(s, Z, NULL, s->F, NULL));
-  PetscCall(VecNorm(s->F, NORM_2, &ref));
-  s->atol_steady = PetscMax(PetscMax(s->atol_user, s->rtol_ref * ref), 1e-250);
+  PetscCall(RestReference(s, Z, &ref)); /* s->F = F(rest) */
+  fn = ref;
   if (guess != SWE_GUESS_CURRENT) PetscCall(VecCopy(Z, s->U));
-  PetscCall(SweAssemble_Private(s, s->U, NULL, s->F, NULL));
-  PetscCall(VecNorm(s->F, NORM_2, &fn));
+  else {
+    PetscCall(SweAssemble_Private(s, s->U, NULL, s->F, NULL));
+    PetscCall(VecNorm(s->F, NORM_2, &fn));
+  }
   PetscCall(SNESGetKSP(s->snes, &ksp));
   s->nhist = 0;
   while (fn > s->atol_steady && steps < s->ptc_max_steps && PetscIsNormalReal(dt)) {
@@ -805,15 +814,15 @@ static PetscErrorCode SolveTwoLayerPseudo(SweSolver s, SweGuess guess, PetscBool
     nlu++;
     steps++;
     PetscCall(VecAXPY(s->U, -1, dU));
-    PetscCall(SweAssemble_Private(s, s->U, NULL, s->F, NULL));
-    PetscCall(VecNorm(s->F, NORM_2, &fnew));
-    if (kr < 0 || !PetscIsNormalReal(fnew) || fnew > 10 * fn) { /* reject: back to the last state, a shorter step */
+    PetscCall(SweAssemble_Private(s, s->U, NULL, Fn, NULL));
+    PetscCall(VecNorm(Fn, NORM_2, &fnew));
+    if (kr < 0 || !PetscIsNormalReal(fnew) || fnew > 10 * fn) { /* reject: back to the last state (s->F is still its residual), a shorter step */
       PetscCall(VecAXPY(s->U, 1, dU));
-      PetscCall(SweAssemble_Private(s, s->U, NULL, s->F, NULL));
       dt /= 4;
       if (dt < 1e-6 * s->ptc_dt0) break;
       continue;
     }
+    PetscCall(VecSwap(s->F, Fn));
     if (s->nhist < (PetscInt)(sizeof(s->hist) / sizeof(s->hist[0]))) s->hist[s->nhist++] = fnew;
     dt *= PetscMin(2, PetscMax(1, fn / fnew));
     fn = fnew;
@@ -830,6 +839,7 @@ static PetscErrorCode SolveTwoLayerPseudo(SweSolver s, SweGuess guess, PetscBool
   PetscCall(VecDestroy(&U0));
   PetscCall(VecDestroy(&Z));
   PetscCall(VecDestroy(&dU));
+  PetscCall(VecDestroy(&Fn));
   PetscFunctionReturn(0);
 }
 
