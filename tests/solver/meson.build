@@ -52,6 +52,6 @@ swe_test_event = custom_target('swe-test-event',
   command : [swe_solve, '--resolution', '150', '--column', 'upper-layer:15', '--event', '@INPUT@', '--out', '@OUTPUT0@'],
   build_by_default : false)
 
-# two-layer channels: a through-flow and the lock exchange against Armi & Farmer (four steady solves; not in the unit suite, which CI reruns under the sanitizers)
+# two-layer channels: a through-flow, the lock exchange against Armi & Farmer (four steady solves; not in the unit suite, which CI reruns under the sanitizers) and the reduction to the single layer as drho -> 0 (one single-layer solve, 1 s)
 test_exchange = executable('test_exchange', 'test_exchange.c', dependencies : bogaz_solver_dep, include_directories : test_inc)
 test('test_exchange', test_exchange, suite : ['solver'], workdir : meson.current_build_dir(), timeout : 300)

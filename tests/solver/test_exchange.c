@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Two layers in a channel with a contraction: a through-flow that conserves each layer, and the lock exchange against Armi & Farmer. */
+/* Two layers in a channel with a contraction: a through-flow conserving each layer, the lock exchange (Armi & Farmer), the reduction as drho -> 0. */
 #include "bogaz_test.h"
 #include "swe_test.h"
 #include "solver_impl.h"
@@ -185,11 +185,144 @@ static PetscErrorCode ThroughFlow(void)
   PetscFunctionReturn(0);
 }
 
+/* Reduction to the single layer as the density difference vanishes: the frictionless channel above, without
+   Coriolis, driven south by delta eta = 0.01 m, solved with the single-layer full column; that state put into
+   the two-layer column (u1 = u2 = u, the same surface, the interface where the open-north basin's share of the
+   column, 5 m of 20 below a 15 m upper layer, is carried along the streamlines) with the lower layer's
+   density rho + drho. With r = rho/rho2 = 1 the two layers' momentum equations are the single layer's there
+   (no shear: no interfacial stress; (1 - r) g grad zeta and the interface's part of the open ends' pressures
+   vanish), so their residual falls in proportion to drho. The basins' interface lies 15 m down: with both
+   layers leaving south with u1 = u2, the upper layer's critical thickness (12.7 m) lies below its basin's
+   15 m and its exit control stays off. (The steady solves themselves are not compared: frictionless, the
+   pseudo-time march, from rest or from this state, stalls for drho <= 0.1 kg/m^3; FORMAT.md "Two-layer
+   column", for that and for what does not vanish with drho.) */
+#define RED_DETA 0.01
+#define RED_ZI   15.0
+
+/* Two-norms of the two-layer residual's rows at the state U: momentum (both layers, every P2 node), and
+   continuity (the eta and zeta rows) at the interior vertices and at the open-north (inflow) ones. */
+static PetscErrorCode ReductionResidual(SweSolver s, Vec U, const PetscReal *xy, PetscReal *mom, PetscReal *cin, PetscReal *cnorth)
+{
+  Vec                F;
+  const PetscScalar *f;
+
+  PetscFunctionBegin;
+  *mom = *cin = *cnorth = 0;
+  PetscCall(VecDuplicate(U, &F));
+  s->transient = PETSC_FALSE;
+  PetscCall(SweAssemble_Private(s, U, NULL, F, NULL));
+  PetscCall(VecGetArrayRead(F, &f));
+  for (PetscInt p = 0; p < s->np; p++)
+    for (PetscInt L = 0; L < 2; L++)
+      for (PetscInt c = 0; c < 2; c++) *mom += PetscSqr(PetscRealPart(f[SweDofVelLayer(s, p, L, c)]));
+  for (PetscInt i = 0; i < s->nv; i++)
+    for (PetscInt L = 0; L < 2; L++) {
+      PetscReal r2 = PetscSqr(PetscRealPart(f[SweDofEtaLayer(s, i, L)]));
+      if (xy[2 * i] < 1e-6 * LX) *cnorth += r2;
+      else if (xy[2 * i] < LX * (1 - 1e-6)) *cin += r2;
+    }
+  PetscCall(VecRestoreArrayRead(F, &f));
+  PetscCall(VecDestroy(&F));
+  *mom    = PetscSqrtReal(*mom);
+  *cin    = PetscSqrtReal(*cin);
+  *cnorth = PetscSqrtReal(*cnorth);
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Reduction(void)
+{
+  BogazMesh        mesh;
+  SweSolver        s;
+  PetscBool        ok;
+  PetscInt         nv, nt, nb, ne, its;
+  const PetscReal *xy, *h;
+  PetscReal       *u, *v, *eta, *ue, *ve, drho[4] = {1, 0.1, 0.01, 0}, mom[4], cin[4], cno[4], ref[4], qs, q2[4][2],
+                                    line[4] = {LX / 2, -BEND, LX / 2, BEND};
+
+  PetscFunctionBegin;
+  PetscCall(ChannelMesh(LX, BEND, 80, 6, Width, Depth, NULL, &mesh));
+  PetscCall(BogazMeshGetSizes(mesh, &nv, &nt, &nb));
+  PetscCall(BogazMeshGetNodes(mesh, &xy));
+  PetscCall(BogazMeshGetDepth(mesh, &h));
+  /* the single layer */
+  PetscCall(SweSolverCreate(PETSC_COMM_WORLD, mesh, &s));
+  PetscCall(SweSolverSetColumn(s, "full", PETSC_DEFAULT));
+  PetscCall(SweSolverSetFriction(s, "none", 0));
+  s->par.coriolis = PETSC_FALSE;
+  PetscCall(SweSolverSetFromOptions(s));
+  PetscCall(SweSolverSetDeltaEta(s, RED_DETA, 0));
+  PetscCall(SweSolverSolveSteady(s, SWE_GUESS_ZERO, &ok));
+  PetscCall(SweSolverGetSolveInfo(s, &its, NULL, NULL, NULL));
+  EXPECT(ok, "reduction: the single-layer steady solve did not converge (%" PetscInt_FMT " Newton steps)", its);
+  ne = s->ne;
+  PetscCall(PetscMalloc5(nv, &u, nv, &v, nv, &eta, ne, &ue, ne, &ve));
+  PetscCall(SweSolverGetFields(s, u, v, eta, ue, ve));
+  PetscCall(SweSolverComputeLineFlux(s, 2, line, &qs));
+  PetscCall(SweSolverDestroy(&s));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "reduction: single layer, delta eta %g m, frictionless: flux %.2f m3/s (%" PetscInt_FMT " Newton steps)\n",
+                        (double)RED_DETA, (double)qs, its));
+  for (PetscInt k = 0; k < 4; k++) {
+    Vec       U, Z;
+    PetscReal mz, cz, nz;
+
+    PetscCall(SweSolverCreate(PETSC_COMM_WORLD, mesh, &s));
+    PetscCall(SweSolverSetColumn(s, "two-layer", RED_ZI));
+    PetscCall(SweSolverSetFriction(s, "none", 0));
+    s->par.coriolis              = PETSC_FALSE;
+    s->par.rho_lower             = s->par.rho + drho[k];
+    s->par.interface_depth_north = RED_ZI;
+    s->par.interface_depth_south = RED_ZI;
+    PetscCall(SweSolverSetFromOptions(s));
+    PetscCall(SweSolverSetDeltaEta(s, RED_DETA, 0));
+    PetscCall(SweSolverGetState(s, &U));
+    /* the residual at rest, the scale of the steady solve's tolerance */
+    PetscCall(VecDuplicate(U, &Z));
+    PetscCall(SweRestState_Private(s, Z));
+    PetscCall(ReductionResidual(s, Z, xy, &mz, &cz, &nz));
+    ref[k] = PetscSqrtReal(mz * mz + cz * cz + nz * nz);
+    PetscCall(VecDestroy(&Z));
+    for (PetscInt p = 0; p < s->np; p++)
+      for (PetscInt L = 0; L < 2; L++) {
+        PetscCall(VecSetValue(U, SweDofVelLayer(s, p, L, 0), p < nv ? u[p] : ue[p - nv], INSERT_VALUES));
+        PetscCall(VecSetValue(U, SweDofVelLayer(s, p, L, 1), p < nv ? v[p] : ve[p - nv], INSERT_VALUES));
+        if (p < nv)
+          PetscCall(
+            VecSetValue(U, SweDofEtaLayer(s, p, L), L == 0 ? eta[p] : -h[p] + (h[p] + eta[p]) * (HX - RED_ZI) / (HX + RED_DETA), INSERT_VALUES));
+      }
+    PetscCall(VecAssemblyBegin(U));
+    PetscCall(VecAssemblyEnd(U));
+    PetscCall(ReductionResidual(s, U, xy, &mom[k], &cin[k], &cno[k]));
+    for (PetscInt L = 0; L < 2; L++) PetscCall(SweSolverComputeLineFluxLayer(s, L, 2, line, &q2[k][L]));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD,
+                          "reduction: drho %5.2f kg/m3 at the single-layer state: residual (at rest %.3e) momentum %.3e, continuity interior %.3e, "
+                          "open-north %.3e; flux %.2f + %.2f = %.2f m3/s\n",
+                          (double)drho[k], (double)ref[k], (double)mom[k], (double)cin[k], (double)cno[k], (double)q2[k][0], (double)q2[k][1],
+                          (double)(q2[k][0] + q2[k][1])));
+    PetscCall(SweSolverDestroy(&s));
+  }
+  for (PetscInt k = 0; k < 2; k++) {
+    PetscReal order = PetscLog10Real(mom[k] / mom[k + 1]) / PetscLog10Real(drho[k] / drho[k + 1]);
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "reduction: momentum residual's order in drho, %g to %g kg/m3: %.3f\n", (double)drho[k],
+                          (double)drho[k + 1], (double)order));
+    EXPECT(PetscAbsReal(order - 1) <= 0.1,
+           "reduction: the two-layer momentum residual at the single-layer state falls at order %g in drho between %g and %g kg/m3, not 1",
+           (double)order, (double)drho[k], (double)drho[k + 1]);
+  }
+  /* measured 1.56e-3 of the residual at rest at 0.01 kg/m^3 (of which 1.1e-2 / 125 = 9e-5 does not vanish with
+     drho: the exit control's smooth switch, FORMAT.md); twice that allowed */
+  EXPECT(mom[2] <= 3e-3 * ref[2], "reduction: the momentum residual %g at drho %g kg/m3 exceeds 3e-3 of the residual at rest %g", (double)mom[2],
+         (double)drho[2], (double)ref[2]);
+  PetscCall(PetscFree5(u, v, eta, ue, ve));
+  PetscCall(BogazMeshDestroy(&mesh));
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode Run(void)
 {
   PetscFunctionBegin;
   PetscCall(ThroughFlow());
   PetscCall(LockExchange());
+  PetscCall(Reduction());
   PetscFunctionReturn(0);
 }
 
