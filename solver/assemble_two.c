@@ -116,9 +116,13 @@ static void ExactForcing(SweSolver s, PetscReal x, PetscReal y, Fixed *P)
 }
 
 /* Smooth max and min of two thicknesses (width d): Newton needs the switch between the basin's
-   thickness and the critical one, and between the basin's and the interior's, to be differentiable. */
+   thickness and the critical one, and between the basin's and the interior's, to be differentiable.
+   SMax exceeds the larger by d/2 where the two are equal (and tends to it apart): at the switch of exit
+   control only. SMin is the inflow's thickness, where basin and interior are usually equal: shifted by
+   d/2 so that it is exact there (the plain form carried h_min/2 less into every inflowing layer), the
+   smaller + d/2 apart (where the basin holds none of the layer, h_min + d/2 for h_min). */
 static Cx SMax(Cx a, Cx b, PetscReal d) { return 0.5 * (a + b + csqrt((a - b) * (a - b) + d * d)); }
-static Cx SMin(Cx a, Cx b, PetscReal d) { return 0.5 * (a + b - csqrt((a - b) * (a - b) + d * d)); }
+static Cx SMin(Cx a, Cx b, PetscReal d) { return 0.5 * (a + b + d - csqrt((a - b) * (a - b) + d * d)); }
 
 /* Composite Froude number G^2 = qx^2/(g' hx^3) + qo^2/(g' (D - hx)^3) of two layers with normal fluxes
    qx (thickness hx) and qo (D - hx), and its derivative in hx. */
@@ -196,7 +200,7 @@ static void BoundaryPhysics(SweSolver s, PetscReal h, const PetscReal n[2], Pets
     for (PetscInt L = 0; L < 2; L++) {
       /* layer L outflowing (weight 1 - sin_[L]) leaves with he >= its critical thickness hc */
       Cx hc = CriticalThickness(gp, p->h_min, H[L] * un[L], H[1 - L] * un[1 - L], H[0] + H[1]), he = SMax(Hbc[L], hc, p->h_min);
-      if (L == 0) on = (1 - sin_[0]) * 0.5 * (1 + ctanh((hc - Hbc[0]) / p->h_min)); /* the upper layer's exit is controlled */
+      if (L == 0) on = (1 - sin_[0]) * sin_[1] * 0.5 * (1 + ctanh((hc - Hbc[0]) / p->h_min)); /* a controlled upper exit over a lower inflow */
       zb += (1 - sin_[L]) * ((L == 0 ? ebc - he : he - h) - zbc);
     }
     /* an upper layer leaving under control over a lower one coming in: the lower layer's Bernoulli from the

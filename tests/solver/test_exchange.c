@@ -195,7 +195,7 @@ static PetscErrorCode ThroughFlow(void)
    layers leaving south with u1 = u2, the upper layer's critical thickness (12.7 m) lies below its basin's
    15 m and its exit control stays off. (The steady solves themselves are not compared: frictionless, the
    pseudo-time march, from rest or from this state, stalls for drho <= 0.1 kg/m^3; FORMAT.md "Two-layer
-   column", for that and for what does not vanish with drho.) */
+   column".) */
 #define RED_DETA 0.01
 #define RED_ZI   15.0
 
@@ -304,14 +304,19 @@ static PetscErrorCode Reduction(void)
     PetscReal order = PetscLog10Real(mom[k] / mom[k + 1]) / PetscLog10Real(drho[k] / drho[k + 1]);
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "reduction: momentum residual's order in drho, %g to %g kg/m3: %.3f\n", (double)drho[k],
                           (double)drho[k + 1], (double)order));
-    EXPECT(PetscAbsReal(order - 1) <= 0.1,
+    EXPECT(PetscAbsReal(order - 1) <= 0.01,
            "reduction: the two-layer momentum residual at the single-layer state falls at order %g in drho between %g and %g kg/m3, not 1",
            (double)order, (double)drho[k], (double)drho[k + 1]);
   }
-  /* measured 1.56e-3 of the residual at rest at 0.01 kg/m^3 (of which 1.1e-2 / 125 = 9e-5 does not vanish with
-     drho: the exit control's smooth switch, FORMAT.md); twice that allowed */
-  EXPECT(mom[2] <= 3e-3 * ref[2], "reduction: the momentum residual %g at drho %g kg/m3 exceeds 3e-3 of the residual at rest %g", (double)mom[2],
-         (double)drho[2], (double)ref[2]);
+  /* at drho = 0 the two layers' momentum equations are the single layer's: measured 5e-13 (rounding of a
+     residual at rest of 125) */
+  EXPECT(mom[3] <= 1e-10 * ref[3], "reduction: the momentum residual %g at drho = 0 is not the single layer's (residual at rest %g)", (double)mom[3],
+         (double)ref[3]);
+  /* the open-north inflow carries the basin's thickness of each layer, equal to the interior's there: measured
+     3.7, 2.9 % of the residual at rest (the smooth minimum's remainder where the two differ by less than h_min;
+     97 % when the inflow took h_min/2 less) */
+  EXPECT(cno[3] <= 0.05 * ref[3], "reduction: the open-north continuity residual %g exceeds 5 %% of the residual at rest %g", (double)cno[3],
+         (double)ref[3]);
   PetscCall(PetscFree5(u, v, eta, ue, ve));
   PetscCall(BogazMeshDestroy(&mesh));
   PetscFunctionReturn(0);
