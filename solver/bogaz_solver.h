@@ -69,8 +69,8 @@ PetscErrorCode SweSolverSetViscosity(SweSolver s, PetscReal nu);
    that law (c_f, Manning n in s/m^(1/3) or r in m/s; PETSC_DEFAULT keeps the one set). */
 PetscErrorCode SweSolverSetFriction(SweSolver s, const char law[], PetscReal coefficient);
 /* Water column ("upper-layer", "full", "still", "two-layer"; errors for another) and the thickness of the
-   moving layer (m; PETSC_DEFAULT keeps the one set; with "two-layer" the interface depth at rest, the
-   start of Newton). */
+   moving layer (m; PETSC_DEFAULT keeps the one set; "two-layer" does not use it: its start from rest takes
+   the interface from the two basins' depths, FORMAT.md "Two-layer column"). */
 PetscErrorCode SweSolverSetColumn(SweSolver s, const char column[], PetscReal upper_thickness);
 /* Coriolis parameter from a latitude (deg): f = 2 Omega sin(latitude), Omega = BOGAZ_EARTH_ROTATION.
    Errors for a latitude outside [-90, 90]. */

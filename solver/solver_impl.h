@@ -23,7 +23,8 @@ struct _p_SweSolver {
   PetscInt         nl;                 /* moving layers: 1, or 2 (column "two-layer") */
   const PetscReal *xy, *depth;
   const PetscInt  *tri, *tedge, *edge, *bedge, *btag, *nbr;
-  PetscInt        *ttag; /* boundary tag of the edge opposite each local vertex (3 per triangle, 0 inside) */
+  PetscInt        *ttag;    /* boundary tag of the edge opposite each local vertex (3 per triangle, 0 inside) */
+  PetscReal       *endfrac; /* two layers: per vertex, its distance to the open-south end over the sum of its distances to the two ends */
 
   SweParams          par;
   SweFrictionFn      friction;
@@ -95,11 +96,16 @@ static inline void SweLayerThicknesses(PetscReal hmin, PetscReal eta, PetscReal 
   H[0] = SweLayerThickness(hmin, eta - (H[1] - h));
 }
 
-/* Interface elevation (m) at rest at depth h: -min(upper_thickness, h). */
-static inline PetscReal SweInterfaceAtRest(const SweParams *p, PetscReal h) { return -PetscMin(p->upper_thickness, h); }
-PetscErrorCode          SweRegisterAll_Private(void);
-PetscErrorCode          SweGetFriction_Private(const char name[], SweFrictionFn *fn);
-PetscErrorCode          SweGetColumn_Private(const char name[], SweColumnFn *fn);
+/* Interface elevation (m) at the start from rest of a two-layer solve, at depth h and a fraction f of the way
+   from the open-south end to the open-north one (endfrac): the two basins' interface depths interpolated,
+   within the water column. */
+static inline PetscReal SweInterfaceAtRest(const SweParams *p, PetscReal h, PetscReal f)
+{
+  return -PetscMin((1 - f) * p->interface_depth_south + f * p->interface_depth_north, h);
+}
+PetscErrorCode SweRegisterAll_Private(void);
+PetscErrorCode SweGetFriction_Private(const char name[], SweFrictionFn *fn);
+PetscErrorCode SweGetColumn_Private(const char name[], SweColumnFn *fn);
 /* Separating P1 function of a line: chi[i] = 1 on the vertices reachable from the open-south boundary
    without crossing the line. */
 PetscErrorCode SweLineIndicator_Private(SweSolver s, PetscInt n, const PetscReal xy[], PetscReal chi[]);

@@ -174,6 +174,7 @@ PetscErrorCode SweSolverDestroy(SweSolver *s)
   PetscFunctionBegin;
   if (!s || !*s) PetscFunctionReturn(0);
   PetscCall(PetscFree((*s)->ttag));
+  PetscCall(PetscFree((*s)->endfrac));
   PetscCall(PetscFree2((*s)->ctype, (*s)->nrm));
   PetscCall(VecDestroy(&(*s)->U));
   PetscCall(VecDestroy(&(*s)->F));
@@ -519,6 +520,34 @@ static PetscErrorCode SetUpBoundaryTags(SweSolver s)
   PetscFunctionReturn(0);
 }
 
+/* Two layers: each vertex's fraction of the way from the open-south end to the open-north one, by its
+   straight-line distances to the nearest vertex of each (0 throughout where the mesh has no open-north end,
+   1 where it has no open-south one): where the start from rest puts the interface between the basins'. */
+static PetscErrorCode SetUpEndFractions(SweSolver s)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFree(s->endfrac));
+  PetscCall(PetscMalloc1(s->nv, &s->endfrac));
+  for (PetscInt i = 0; i < s->nv; i++) {
+    PetscReal d[2] = {PETSC_MAX_REAL, PETSC_MAX_REAL}; /* squared, to the open-south and the open-north end */
+    for (PetscInt b = 0; b < s->nb; b++)
+      for (PetscInt k = 0; k < 2; k++) {
+        PetscInt  a = s->bedge[2 * b + k], e = s->btag[b] == BOGAZ_BC_OPEN_SOUTH ? 0 : (s->btag[b] == BOGAZ_BC_OPEN_NORTH ? 1 : -1);
+        PetscReal r2;
+        if (e < 0) continue;
+        r2   = PetscSqr(s->xy[2 * a] - s->xy[2 * i]) + PetscSqr(s->xy[2 * a + 1] - s->xy[2 * i + 1]);
+        d[e] = PetscMin(d[e], r2);
+      }
+    if (d[1] == PETSC_MAX_REAL) s->endfrac[i] = 0;
+    else if (d[0] == PETSC_MAX_REAL) s->endfrac[i] = 1;
+    else {
+      PetscReal ds = PetscSqrtReal(d[0]), dn = PetscSqrtReal(d[1]);
+      s->endfrac[i] = ds + dn > 0 ? ds / (ds + dn) : 0.5;
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
 /* Wall constraints: edge midpoints take the edge normal; vertices the mean of their wall-edge normals,
    or no flow at all where two wall edges turn by more than 60 degrees (or more than two meet). */
 static PetscErrorCode SetUpWallConstraints(SweSolver s)
@@ -694,6 +723,7 @@ static PetscErrorCode SetUpP2P1(SweSolver s)
   PetscCall(GetMeshArrays(s));
   PetscCall(SetUpBoundaryTags(s));
   PetscCall(SetUpWallConstraints(s));
+  if (s->nl == 2) PetscCall(SetUpEndFractions(s));
   SetUpRowScales(s);
   PetscCall(SetUpLayout(s));
   PetscCall(SetUpJacobian(s));
@@ -923,7 +953,7 @@ PetscErrorCode SweRestState_Private(SweSolver s, Vec U)
   if (s->nl == 2)
     for (PetscInt i = 0; i < s->nv; i++) {
       PetscInt r = SweDofEtaLayer(s, i, 1);
-      if (r >= s->rstart && r < s->rend) PetscCall(VecSetValue(U, r, SweInterfaceAtRest(&s->par, s->depth[i]), INSERT_VALUES));
+      if (r >= s->rstart && r < s->rend) PetscCall(VecSetValue(U, r, SweInterfaceAtRest(&s->par, s->depth[i], s->endfrac[i]), INSERT_VALUES));
     }
   PetscCall(VecAssemblyBegin(U));
   PetscCall(VecAssemblyEnd(U));
