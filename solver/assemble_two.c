@@ -407,59 +407,80 @@ static void Interior2(SweSolver s, const Elem2 *E, PetscReal Re[N2], PetscReal *
   }
 }
 
+/* Quadrature point q of the boundary edge opposite local vertex kk (tag): its weight W, barycentric
+   coordinates l, P2 basis phi, point unknowns w and the open end's basin (ctx; a manufactured solution's
+   exact fields and head terms where one is set). */
+static void EdgePoint2(SweSolver s, const Elem2 *E, PetscInt kk, PetscInt tag, PetscInt q, PetscReal len, BoundaryCtx *ctx, PetscReal *W,
+                       PetscReal l[3], PetscReal phi[6], Cx w[6])
+{
+  const SweParams *p    = &s->par;
+  PetscReal        u[4] = {0, 0, 0, 0}, eta = 0, zeta = 0, h = 0, x, y;
+
+  *W = BogazEdgeQuadWeights[q] * len;
+  SweEdgeQuadPoint(E->xv, kk, q, l, &x, &y);
+  BogazP2Basis(l, NULL, phi, NULL);
+  for (PetscInt a = 0; a < 6; a++)
+    for (PetscInt k = 0; k < 4; k++) u[k] += E->Ue[4 * a + k] * phi[a];
+  for (PetscInt j = 0; j < 3; j++) {
+    eta += E->Ue[24 + j] * l[j];
+    zeta += E->Ue[27 + j] * l[j];
+    h += E->hv[j] * l[j];
+  }
+  ctx->h     = h;
+  ctx->hx[0] = ctx->hx[1] = 0;
+  if (s->exact2) {
+    PetscReal ue[4], gu[8], lap[4], e[2], ge[4];
+    s->exact2(x, y, s->exact2_ctx, ue, gu, lap, e, ge);
+    ctx->ebc = e[0];
+    ctx->zbc = SweLayerThickness(p->h_min, e[1] + h) - h; /* the exact interface as the layers see it */
+    for (PetscInt L = 0; L < 2; L++) {
+      PetscReal un = ue[2 * L] * ctx->n[0] + ue[2 * L + 1] * ctx->n[1];
+      ctx->hx[L]   = ctx->adv_on ? 0.5 * (1 - PetscTanhReal(un / INFLOW_EPS)) * 0.5 * (ue[2 * L] * ue[2 * L] + ue[2 * L + 1] * ue[2 * L + 1]) : 0;
+    }
+  } else {
+    /* the basin's interface, within its water column at this point: at the bottom where the basin's
+       interface lies deeper (the basin holds upper water only down there), at the level where higher */
+    PetscReal depth = tag == BOGAZ_BC_OPEN_NORTH ? p->interface_depth_north : p->interface_depth_south;
+    ctx->ebc        = tag == BOGAZ_BC_OPEN_NORTH ? s->eta_north : s->eta_south;
+    ctx->zbc        = PetscMin(PetscMax(-depth, -h), ctx->ebc);
+  }
+  for (PetscInt k = 0; k < 4; k++) w[k] = u[k];
+  w[4] = eta;
+  w[5] = zeta;
+}
+
+static void EdgeSetUp2(SweSolver s, const Elem2 *E, PetscInt kk, BoundaryCtx *ctx, PetscReal *len)
+{
+  SweEdgeNormal(E->xv, kk, ctx->n, len);
+  ctx->adv_on  = (PetscBool)(s->par.advection && !s->linearised);
+  ctx->control = (PetscBool)!s->exact2;
+}
+
 /* The boundary edge opposite local vertex kk with tag: on open ends the basins' pressure, head and the
    layers' outflow; on every edge the exact solution's viscous stress (manufactured solutions). */
 static void Boundary2(SweSolver s, const Elem2 *E, PetscInt kk, PetscInt tag, PetscReal Re[N2], PetscReal *Je)
 {
-  const SweParams *p  = &s->par;
-  const PetscReal  nu = p->nu, sc = s->sc;
-  const PetscBool  adv_on = (PetscBool)(p->advection && !s->linearised);
-  PetscReal        len;
-  BoundaryCtx      ctx;
+  const PetscReal nu = s->par.nu, sc = s->sc;
+  PetscReal       len;
+  BoundaryCtx     ctx;
 
-  SweEdgeNormal(E->xv, kk, ctx.n, &len);
-  ctx.adv_on  = adv_on;
-  ctx.control = (PetscBool)!s->exact2;
+  EdgeSetUp2(s, E, kk, &ctx, &len);
   for (PetscInt q = 0; q < BOGAZ_EDGE_QUAD_NPOINTS; q++) {
-    PetscReal l[3], phi[6], u[4] = {0, 0, 0, 0}, eta = 0, zeta = 0, h = 0, W = BogazEdgeQuadWeights[q] * len, x, y, D[6][6];
+    PetscReal l[3], phi[6], W, D[6][6];
     Cx        w[6], fb[4], gb[2];
-    SweEdgeQuadPoint(E->xv, kk, q, l, &x, &y);
-    BogazP2Basis(l, NULL, phi, NULL);
-    for (PetscInt a = 0; a < 6; a++)
-      for (PetscInt k = 0; k < 4; k++) u[k] += E->Ue[4 * a + k] * phi[a];
-    for (PetscInt j = 0; j < 3; j++) {
-      eta += E->Ue[24 + j] * l[j];
-      zeta += E->Ue[27 + j] * l[j];
-      h += E->hv[j] * l[j];
-    }
-    ctx.h     = h;
-    ctx.hx[0] = ctx.hx[1] = 0;
+    EdgePoint2(s, E, kk, tag, q, len, &ctx, &W, l, phi, w);
     if (s->exact2) {
-      PetscReal ue[4], gu[8], lap[4], e[2], ge[4];
+      PetscReal ue[4], gu[8], lap[4], e[2], ge[4], x, y;
+      SweEdgeQuadPoint(E->xv, kk, q, l, &x, &y);
       s->exact2(x, y, s->exact2_ctx, ue, gu, lap, e, ge);
       for (PetscInt a = 0; a < 6; a++)
         for (PetscInt k = 0; k < 4; k++) {
           PetscInt L = k / 2, c = k % 2;
           Re[4 * a + k] -= W * nu * (gu[4 * L + 2 * c] * ctx.n[0] + gu[4 * L + 2 * c + 1] * ctx.n[1]) * phi[a];
         }
-      ctx.ebc = e[0];
-      ctx.zbc = SweLayerThickness(p->h_min, e[1] + h) - h; /* the exact interface as the layers see it */
-      for (PetscInt L = 0; L < 2; L++) {
-        PetscReal un = ue[2 * L] * ctx.n[0] + ue[2 * L + 1] * ctx.n[1];
-        ctx.hx[L]    = adv_on ? 0.5 * (1 - PetscTanhReal(un / INFLOW_EPS)) * 0.5 * (ue[2 * L] * ue[2 * L] + ue[2 * L + 1] * ue[2 * L + 1]) : 0;
-      }
-    } else {
-      /* the basin's interface, within its water column at this point: at the bottom where the basin's
-         interface lies deeper (the basin holds upper water only down there), at the level where higher */
-      PetscReal depth = tag == BOGAZ_BC_OPEN_NORTH ? p->interface_depth_north : p->interface_depth_south;
-      ctx.ebc         = tag == BOGAZ_BC_OPEN_NORTH ? s->eta_north : s->eta_south;
-      ctx.zbc         = PetscMin(PetscMax(-depth, -h), ctx.ebc);
     }
     if (tag == BOGAZ_BC_WALL) continue;
-    for (PetscInt k = 0; k < 4; k++) w[k] = u[k];
-    w[4] = eta;
-    w[5] = zeta;
-    BoundaryPhysics(s, h, ctx.n, ctx.ebc, ctx.zbc, ctx.hx, adv_on, ctx.control, w, fb, gb);
+    BoundaryPhysics(s, ctx.h, ctx.n, ctx.ebc, ctx.zbc, ctx.hx, ctx.adv_on, ctx.control, w, fb, gb);
     for (PetscInt a = 0; a < 6; a++)
       for (PetscInt k = 0; k < 4; k++) Re[4 * a + k] += W * creal(fb[k]) * phi[a];
     for (PetscInt L = 0; L < 2; L++)
@@ -482,6 +503,25 @@ static void Boundary2(SweSolver s, const Elem2 *E, PetscInt kk, PetscInt tag, Pe
         for (PetscInt L = 0; L < 2; L++)
           for (PetscInt i = 0; i < 3; i++) Je[(24 + 3 * L + i) * N2 + col] += W * sc * l[i] * D[4 + L][m] * l[j];
       }
+  }
+}
+
+void SweEdgeFluxTwoLayer_Private(SweSolver s, PetscInt t, PetscInt kk, const PetscScalar *X, PetscReal q[2])
+{
+  Elem2       E;
+  PetscInt    idx[N2];
+  PetscReal   len;
+  BoundaryCtx ctx;
+
+  SetUp2(s, t, X, NULL, &E, idx);
+  EdgeSetUp2(s, &E, kk, &ctx, &len);
+  q[0] = q[1] = 0;
+  for (PetscInt qp = 0; qp < BOGAZ_EDGE_QUAD_NPOINTS; qp++) {
+    PetscReal l[3], phi[6], W;
+    Cx        w[6], fb[4], gb[2];
+    EdgePoint2(s, &E, kk, s->ttag[3 * t + kk], qp, len, &ctx, &W, l, phi, w);
+    BoundaryPhysics(s, ctx.h, ctx.n, ctx.ebc, ctx.zbc, ctx.hx, ctx.adv_on, ctx.control, w, fb, gb);
+    for (PetscInt L = 0; L < 2; L++) q[L] += W * creal(gb[L]);
   }
 }
 

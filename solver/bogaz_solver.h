@@ -137,7 +137,9 @@ PetscErrorCode SweSolverComputeLineFlux(SweSolver s, PetscInt n, const PetscReal
 /* Outflow (m^3/s) through the boundary edges with a tag. */
 PetscErrorCode SweSolverComputeBoundaryFlux(SweSolver s, PetscInt tag, PetscReal *flux);
 /* The same for one layer (0 upper, 1 lower; with one layer only 0): SweSolverComputeLineFlux and
-   SweSolverComputeBoundaryFlux are those of layer 0, the upper layer that carries the surface current. */
+   SweSolverComputeBoundaryFlux are those of layer 0, the upper layer that carries the surface current.
+   Through a two-layer open end the flux is the residual's (an inflowing layer with the basin's thickness,
+   the exit control's), so that in a steady state each layer's in- and outflow and line fluxes agree. */
 PetscErrorCode SweSolverComputeLineFluxLayer(SweSolver s, PetscInt layer, PetscInt n, const PetscReal xy[], PetscReal *flux);
 PetscErrorCode SweSolverComputeBoundaryFluxLayer(SweSolver s, PetscInt layer, PetscInt tag, PetscReal *flux);
 

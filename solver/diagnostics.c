@@ -188,6 +188,12 @@ PetscErrorCode SweSolverComputeBoundaryFluxLayer(SweSolver s, PetscInt layer, Pe
   for (PetscInt t = 0; t < s->nt; t++)
     for (PetscInt k = 0; k < 3; k++) {
       if (s->ttag[3 * t + k] != tag) continue;
+      if (s->nl == 2 && tag != BOGAZ_BC_WALL) { /* the residual's own flux: upwind thickness and exit control */
+        PetscReal q2[2];
+        SweEdgeFluxTwoLayer_Private(s, t, k, x, q2);
+        Q += q2[layer];
+        continue;
+      }
       {
         PetscInt         k1 = (k + 1) % 3, k2 = (k + 2) % 3;
         const PetscReal *a = &s->xy[2 * s->tri[3 * t + k1]], *b = &s->xy[2 * s->tri[3 * t + k2]];

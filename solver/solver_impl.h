@@ -84,6 +84,9 @@ PetscErrorCode SweAssemble_Private(SweSolver s, Vec X, Vec Xdot, Vec F, Mat J);
 /* Two-layer element (assemble_two.c): residual Re[30] and Jacobian Je[30 x 30] of triangle t, unknowns
    ordered (u1, v1, u2, v2) per P2 node, then eta, then zeta per vertex; global indices in idx. */
 void SweElementTwoLayer_Private(SweSolver s, PetscInt t, const PetscScalar *X, const PetscScalar *Xd, PetscInt idx[], PetscReal Re[], PetscReal *Je);
+/* The two layers' outward fluxes (m^3/s) through the open-end edge opposite local vertex kk of triangle t, as
+   the residual's continuity takes them (the inflow's upwind thickness, the exit control). */
+void SweEdgeFluxTwoLayer_Private(SweSolver s, PetscInt t, PetscInt kk, const PetscScalar *X, PetscReal q[2]);
 /* The state at rest: zero velocity and surface, the interface (two layers) at its start-up depth. */
 PetscErrorCode SweRestState_Private(SweSolver s, Vec U);
 /* The two layers' thicknesses (m) at surface eta, interface unknown zeta and depth h: H2 = S(zeta + h),

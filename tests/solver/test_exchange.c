@@ -174,6 +174,15 @@ static PetscErrorCode ThroughFlow(void)
                         " pseudo-time steps): upper %.2f %.2f %.2f, lower %.2f %.2f %.2f m3/s\n",
                         its, (double)q[0][0], (double)q[0][1], (double)q[0][2], (double)q[1][0], (double)q[1][1], (double)q[1][2]));
   for (PetscInt L = 0; L < 2; L++) {
+    PetscReal qn, qs; /* outward through the open ends: the residual's own boundary fluxes */
+    PetscCall(SweSolverComputeBoundaryFluxLayer(s, L, BOGAZ_BC_OPEN_NORTH, &qn));
+    PetscCall(SweSolverComputeBoundaryFluxLayer(s, L, BOGAZ_BC_OPEN_SOUTH, &qs));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD,
+                          "two-layer through-flow: layer %" PetscInt_FMT " in through the north end %.2f, out through the south %.2f m3/s\n", L,
+                          (double)-qn, (double)qs));
+    EXPECT(PetscAbsReal(-qn - q[L][1]) <= 1e-6 * PetscAbsReal(q[L][1]) && PetscAbsReal(qs - q[L][1]) <= 1e-6 * PetscAbsReal(q[L][1]),
+           "two-layer through-flow: layer %" PetscInt_FMT " flux in %g at the north end and out %g at the south, %g at the middle", L, (double)-qn,
+           (double)qs, (double)q[L][1]);
     EXPECT(q[L][1] > 100, "two-layer through-flow: layer %" PetscInt_FMT " flux %g m3/s is not southward", L, (double)q[L][1]);
     for (PetscInt k = 0; k < 3; k += 2)
       EXPECT(PetscAbsReal(q[L][k] - q[L][1]) <= 1e-6 * PetscAbsReal(q[L][1]),
