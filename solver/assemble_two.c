@@ -14,6 +14,11 @@
 #define CSTEP 1e-30
 /* Rate (1/s) at which the interface unknown of a vanished lower layer is held at the bed. */
 #define BED_PIN_RATE 1e-3
+/* The shear drag (shear_cf) sets in where theta = |u1 - u2|^2 / (g' (H1 + H2)) nears SHEAR_LIMIT, over
+   SHEAR_WIDTH: the two layers' equations lose their hyperbolicity at theta ~ 1 (Castro-Diaz et al. 2011,
+   J. Sci. Comput. 48), where real flows mix. */
+#define SHEAR_LIMIT 0.9
+#define SHEAR_WIDTH 0.05
 
 typedef double complex Cx;
 
@@ -58,7 +63,7 @@ static void InteriorPhysics(SweSolver s, const Fixed *P, const Cx w[6], PetscBoo
   const PetscReal  r = DensityRatio(s), g = p->g, hmin = p->h_min;
   Cx               h2 = ThicknessC(hmin, w[5] + P->h), h1 = ThicknessC(hmin, w[4] - (h2 - P->h)), th = 1 - (hmin / h2) * (hmin / h2);
   Cx               dz   = ThicknessDerivC(hmin, w[5] + P->h); /* grad zeta' = dz (grad zeta + grad h) - grad h */
-  Cx               d[2] = {w[0] - w[2], w[1] - w[3]}, sp1, sp2, spi, k1, k2, ki;
+  Cx               d[2] = {w[0] - w[2], w[1] - w[3]}, sp1, sp2, spi, k1, k2, ki, vn;
 
   if (lin) sp1 = sp2 = spi = p->u_ref;
   else {
@@ -69,12 +74,22 @@ static void InteriorPhysics(SweSolver s, const Fixed *P, const Cx w[6], PetscBoo
   k1 = FrictionC(s, sp1, h1);
   k2 = FrictionC(s, sp2, h2);
   ki = p->interface_cf * spi + p->interface_drag;
+  if (p->shear_cf > 0) {
+    /* beyond the hyperbolicity limit: a drag c_h |u1 - u2| softplus((theta - limit)/width), standing for the
+       mixing that the layered model does not resolve (e^-12 of c_h at theta = 0.3, ln 2 at the limit, then
+       growing linearly with theta) */
+    Cx x = ((d[0] * d[0] + d[1] * d[1]) / ((1 - r) * g * (h1 + h2)) - SHEAR_LIMIT) / SHEAR_WIDTH;
+    ki += p->shear_cf * spi * (creal(x) > 30 ? x : clog(1 + cexp(x)));
+  }
+  /* a vanished lower layer (its unknown interface below the bed: weight (1 - tanh((zeta + h)/h_min))/2, as
+     the bed pin's) has no momentum of its own: its velocity is drawn to the upper layer's at vanished_rate */
+  vn = p->vanished_rate * 0.5 * (1 - ctanh((w[5] + P->h) / hmin));
   for (PetscInt c = 0; c < 2; c++) {
     Cx adv1 = adv_on ? w[0] * P->du[0][c][0] + w[1] * P->du[0][c][1] : 0, adv2 = adv_on ? w[2] * P->du[1][c][0] + w[3] * P->du[1][c][1] : 0;
     Cx cor1 = p->coriolis ? (c == 0 ? -p->f * w[1] : p->f * w[0]) : 0, cor2 = p->coriolis ? (c == 0 ? -p->f * w[3] : p->f * w[2]) : 0;
-    f0[c] = adv1 + g * P->ge[c] + cor1 + (1 - th) * k1 * w[c] + ki * d[c] / h1 - s->tau[c] / (p->rho * h1) - P->Fm[c];
-    f0[2 + c] =
-      adv2 + r * g * P->ge[c] + (1 - r) * g * (dz * (P->gz[c] + P->gh[c]) - P->gh[c]) + cor2 + th * k2 * w[2 + c] - r * ki * d[c] / h2 - P->Fm[2 + c];
+    f0[c]     = adv1 + g * P->ge[c] + cor1 + (1 - th) * k1 * w[c] + ki * d[c] / h1 - s->tau[c] / (p->rho * h1) - P->Fm[c];
+    f0[2 + c] = adv2 + r * g * P->ge[c] + (1 - r) * g * (dz * (P->gz[c] + P->gh[c]) - P->gh[c]) + cor2 + th * k2 * w[2 + c] - r * ki * d[c] / h2 -
+                vn * d[c] - P->Fm[2 + c];
     g1[c]     = -h1 * w[c];
     g1[2 + c] = -h2 * w[2 + c];
   }

@@ -40,6 +40,8 @@ typedef struct {
   PetscReal interface_drag;        /* linear interfacial drag velocity r_i, m/s */
   PetscReal interface_depth_north; /* interface depth below z = 0 in the open-north basin, m */
   PetscReal interface_depth_south; /* interface depth below z = 0 in the open-south basin, m */
+  PetscReal shear_cf;              /* interfacial drag added beyond the two layers' hyperbolicity limit (0: none) */
+  PetscReal vanished_rate;         /* rate at which a vanished lower layer's velocity is drawn to the upper one's, 1/s (0: not) */
 } SweParams;
 
 /* Defaults: see FORMAT.md ("Parameters"). Not collective. */

@@ -51,6 +51,7 @@ struct _p_SweSolver {
   PetscBool  transient;     /* time terms present */
   PetscReal  ptc_dt0;       /* two layers: first pseudo-time step of a steady solve, s */
   PetscInt   ptc_max_steps; /* two layers: most pseudo-time steps */
+  PetscReal  ptc_du;        /* two layers: velocity change per pseudo-time step that sets the next step, m/s (0: SER) */
 
   PetscInt      its, nlu, maxit;
   PetscReal     rtol_ref, atol_user, rtol_user;

@@ -139,6 +139,8 @@ PetscErrorCode SweParamsDefault(SweParams *p)
   p->interface_drag        = 0;
   p->interface_depth_north = 100; /* Black Sea: the halocline lies below the Bosphorus's northern exit */
   p->interface_depth_south = 25;  /* Sea of Marmara: the halocline at ~25 m */
+  p->shear_cf              = 0;
+  p->vanished_rate         = 0;
   PetscCall(PetscStrncpy(p->friction, "quadratic", sizeof(p->friction)));
   PetscCall(PetscStrncpy(p->column, "upper-layer", sizeof(p->column)));
   PetscCall(PetscStrncpy(p->level_datum, "south", sizeof(p->level_datum)));
@@ -163,6 +165,7 @@ PetscErrorCode SweSolverCreate(MPI_Comm comm, BogazMesh mesh, SweSolver *s)
   S->nl            = 1;
   S->ptc_dt0       = 10;
   S->ptc_max_steps = 400;
+  S->ptc_du        = 0;
   PetscCall(PetscLogEventRegister("SweResidual", PETSC_OBJECT_CLASSID, &S->ev_res));
   PetscCall(PetscLogEventRegister("SweJacobian", PETSC_OBJECT_CLASSID, &S->ev_jac));
   *s = S;
@@ -281,6 +284,8 @@ static PetscErrorCode CheckParams(SweSolver s)
     CHECKNONNEG(p->interface_drag, "linear interfacial drag");
     CHECKNONNEG(p->interface_depth_north, "interface depth at the open-north end");
     CHECKNONNEG(p->interface_depth_south, "interface depth at the open-south end");
+    CHECKNONNEG(p->shear_cf, "interfacial drag beyond the hyperbolicity limit");
+    CHECKNONNEG(p->vanished_rate, "vanished lower layer's velocity rate");
     PetscCheck(PetscIsNormalReal(p->rho_lower) && p->rho_lower >= p->rho, s->comm, PETSC_ERR_ARG_OUTOFRANGE,
                "lower-layer density %g kg/m^3 must be finite and at least the upper layer's %g kg/m^3", (double)p->rho_lower, (double)p->rho);
     PetscCheck(p->rho_lower > p->rho || p->interface_drag > 0 || p->interface_cf > 0, s->comm, PETSC_ERR_ARG_OUTOFRANGE,
@@ -334,6 +339,11 @@ PetscErrorCode SweSolverSetFromOptions(SweSolver s)
                              p->interface_depth_north, &p->interface_depth_north, NULL));
   PetscCall(PetscOptionsReal("-swe_interface_depth_south", "two-layer: interface depth in the open-south basin (m)", "SweParams",
                              p->interface_depth_south, &p->interface_depth_south, NULL));
+  PetscCall(PetscOptionsReal("-swe_shear_cf",
+                             "two-layer: interfacial drag coefficient added where the layers' shear nears their hyperbolicity limit (0: none)",
+                             "SweParams", p->shear_cf, &p->shear_cf, NULL));
+  PetscCall(PetscOptionsReal("-swe_vanished_rate", "two-layer: rate drawing a vanished lower layer's velocity to the upper one's (1/s; 0: none)",
+                             "SweParams", p->vanished_rate, &p->vanished_rate, NULL));
   PetscCall(PetscOptionsReal("-swe_rho_air", "air density (kg/m^3)", "SweParams", p->rho_air, &p->rho_air, NULL));
   PetscCall(PetscOptionsReal("-swe_wind_cd", "wind drag coefficient", "SweParams", p->wind_cd, &p->wind_cd, NULL));
   PetscCall(PetscOptionsReal("-swe_u_ref", "speed of the linearised start-up friction (m/s)", "SweParams", p->u_ref, &p->u_ref, NULL));
@@ -343,7 +353,12 @@ PetscErrorCode SweSolverSetFromOptions(SweSolver s)
     PetscOptionsReal("-swe_ptc_dt0", "two-layer: first pseudo-time step of the steady solve (s)", "SweSolver", s->ptc_dt0, &s->ptc_dt0, NULL));
   PetscCall(PetscOptionsInt("-swe_ptc_max_steps", "two-layer: most pseudo-time steps of the steady solve", "SweSolver", s->ptc_max_steps,
                             &s->ptc_max_steps, NULL));
+  PetscCall(PetscOptionsReal("-swe_ptc_du",
+                             "two-layer: velocity change per pseudo-time step that sets the next step (m/s; 0: switched evolution relaxation)",
+                             "SweSolver", s->ptc_du, &s->ptc_du, NULL));
   PetscOptionsEnd();
+  PetscCheck(s->ptc_du >= 0 && PetscIsNormalReal(s->ptc_du + 1), s->comm, PETSC_ERR_ARG_OUTOFRANGE, "-swe_ptc_du %g is not a non-negative speed",
+             (double)s->ptc_du);
   PetscCheck(s->ptc_dt0 > 0 && PetscIsNormalReal(s->ptc_dt0), s->comm, PETSC_ERR_ARG_OUTOFRANGE, "-swe_ptc_dt0 %g is not a positive time step",
              (double)s->ptc_dt0);
   PetscCheck(s->ptc_max_steps > 0, s->comm, PETSC_ERR_ARG_OUTOFRANGE, "-swe_ptc_max_steps %" PetscInt_FMT " is not positive", s->ptc_max_steps);
@@ -797,6 +812,26 @@ static PetscErrorCode SolveSteadyOnce(SweSolver s, SweGuess guess, PetscBool *co
   PetscFunctionReturn(0);
 }
 
+/* The largest change of a velocity component (either layer, any P2 node; m/s) in a pseudo-time step dU
+   (over every rank). Collective. */
+static PetscErrorCode MaxVelocityChange(SweSolver s, Vec dU, PetscReal *du)
+{
+  const PetscScalar *d;
+  PetscReal          m = 0;
+
+  PetscFunctionBegin;
+  PetscCall(VecGetArrayRead(dU, &d));
+  for (PetscInt p = 0; p < s->np; p++)
+    for (PetscInt L = 0; L < s->nl; L++)
+      for (PetscInt c = 0; c < 2; c++) {
+        PetscInt r = SweDofVelLayer(s, p, L, c);
+        if (r >= s->rstart && r < s->rend) m = PetscMax(m, PetscAbsReal(PetscRealPart(d[r - s->rstart])));
+      }
+  PetscCall(VecRestoreArrayRead(dU, &d));
+  PetscCall(MPIU_Allreduce(&m, du, 1, MPIU_REAL, MPIU_MAX, s->comm));
+  PetscFunctionReturn(0);
+}
+
 /* Two layers from rest: pseudo-transient continuation (Kelley & Keyes 1998, SIAM J. Numer. Anal. 35):
    backward-Euler steps (M/dt + J) dU = -F(U) of the layers' own transient, the step dt growing by
    switched evolution relaxation, dt_{k+1} = dt_k |F_k| / |F_{k+1}|, held between 1x and 2x a step (a
@@ -807,13 +842,17 @@ static PetscErrorCode SolveSteadyOnce(SweSolver s, SweGuess guess, PetscBool *co
    residual more than tenfold or leaves a non-finite one is retried with dt / 4. The first dt is
    -swe_ptc_dt0 (10 s), and steps stop after -swe_ptc_max_steps. Newton's tolerance as SolveSteadyOnce's
    (relative to the residual at rest). Manufactured solutions too: Newton from the linearised start
-   stalled on one of their levels once the interface the layers see was clamped at the bed. */
+   stalled on one of their levels once the interface the layers see was clamped at the bed.
+   With -swe_ptc_du > 0 the step follows the state instead: dt is scaled by target / (largest velocity
+   change of the step), between 0.5x and 2x, and a step changing a velocity by more than thrice the target
+   is retried with dt / 4. SER keeps dt while the residual rises: on the Bosphorus the exchange's slow
+   adjustment (days) held it at 2 s for hundreds of steps. */
 static PetscErrorCode SolveTwoLayerPseudo(SweSolver s, SweGuess guess, PetscBool *converged)
 {
   Vec                U0, Z, dU, Fn;
   KSP                ksp;
   KSPConvergedReason kr;
-  PetscReal          ref, fn, fnew, dt = s->ptc_dt0;
+  PetscReal          ref, fn, fnew, dt = s->ptc_dt0, du = 0;
   PetscInt           steps = 0, nlu = 0;
 
   PetscFunctionBegin;
@@ -843,6 +882,14 @@ static PetscErrorCode SolveTwoLayerPseudo(SweSolver s, SweGuess guess, PetscBool
     PetscCall(KSPGetConvergedReason(ksp, &kr));
     nlu++;
     steps++;
+    if (s->ptc_du > 0) { /* a step that changes a velocity by more than thrice the target is retried with dt / 4 */
+      PetscCall(MaxVelocityChange(s, dU, &du));
+      if (kr >= 0 && du > 3 * s->ptc_du) {
+        dt /= 4;
+        if (dt < 1e-6 * s->ptc_dt0) break;
+        continue;
+      }
+    }
     PetscCall(VecAXPY(s->U, -1, dU));
     PetscCall(SweAssemble_Private(s, s->U, NULL, Fn, NULL));
     PetscCall(VecNorm(Fn, NORM_2, &fnew));
@@ -854,7 +901,8 @@ static PetscErrorCode SolveTwoLayerPseudo(SweSolver s, SweGuess guess, PetscBool
     }
     PetscCall(VecSwap(s->F, Fn));
     if (s->nhist < (PetscInt)(sizeof(s->hist) / sizeof(s->hist[0]))) s->hist[s->nhist++] = fnew;
-    dt *= PetscMin(2, PetscMax(1, fn / fnew));
+    if (s->ptc_du > 0) dt *= PetscMin(2, PetscMax(0.5, s->ptc_du / PetscMax(du, 1e-300)));
+    else dt *= PetscMin(2, PetscMax(1, fn / fnew));
     fn = fnew;
     PetscCall(PetscInfo(s->snes, "two-layer pseudo-time step %" PetscInt_FMT ": dt %g s, |F| %g\n", steps, (double)dt, (double)fn));
   }

@@ -189,6 +189,25 @@ static PetscErrorCode ThroughFlow(void)
              "two-layer through-flow: layer %" PetscInt_FMT " flux %g at x = %g, %g at the middle", L, (double)q[L][k], (double)x[k],
              (double)q[L][1]);
   }
+  {
+    /* the same steady state with the step set by the velocity change (-swe_ptc_du) instead of SER */
+    PetscReal qd;
+    PetscInt  its2;
+    s->ptc_du = 0.1;
+    PetscCall(SweSolverSolveSteady(s, SWE_GUESS_ZERO, &ok));
+    PetscCall(SweSolverGetSolveInfo(s, &its2, NULL, NULL, NULL));
+    EXPECT(ok, "two-layer through-flow with -swe_ptc_du 0.1: the pseudo-time solve did not converge (%" PetscInt_FMT " steps)", its2);
+    for (PetscInt L = 0; L < 2; L++) {
+      PetscReal line[4] = {x[1], -2000, x[1], 2000};
+      PetscCall(SweSolverComputeLineFluxLayer(s, L, 2, line, &qd));
+      PetscCall(PetscPrintf(PETSC_COMM_WORLD,
+                            "two-layer through-flow, step by the velocity change (0.1 m/s): layer %" PetscInt_FMT " %.2f m3/s (%" PetscInt_FMT
+                            " steps)\n",
+                            L, (double)qd, its2));
+      EXPECT(PetscAbsReal(qd - q[L][1]) <= 1e-6 * PetscAbsReal(q[L][1]),
+             "two-layer through-flow with -swe_ptc_du: layer %" PetscInt_FMT " flux %g, %g with SER", L, (double)qd, (double)q[L][1]);
+    }
+  }
   PetscCall(SweSolverDestroy(&s));
   PetscCall(BogazMeshDestroy(&mesh));
   PetscFunctionReturn(0);

@@ -18,9 +18,12 @@ static PetscReal SlopedDepth(PetscReal x, PetscReal y, void *ctx)
 }
 
 /* The assembled Jacobian against central differences of the residual at a state with shear, interface
-   slope, inflow and outflow on both ends. */
-static PetscErrorCode CheckJacobian(void)
+   slope, inflow and outflow on both ends; with extra, also with the shear drag beyond the hyperbolicity
+   limit and the vanished lower layer's velocity coupling, at a state with four times the perturbation
+   (velocities up to 2 m/s both ways, beyond the limit) where both change the residual. */
+static PetscErrorCode CheckJacobian(PetscBool extra)
 {
+  const char *what = extra ? " with the shear drag and the vanished layer's coupling" : "";
   BogazMesh   mesh;
   SweSolver   s;
   Vec         X, dX, Fp, Fm, Jd;
@@ -34,6 +37,10 @@ static PetscErrorCode CheckJacobian(void)
   PetscCall(SweSolverSetColumn(s, "two-layer", 10));
   PetscCall(SweSolverSetWind(s, 8, 40));
   PetscCall(SweSolverSetDeltaEta(s, 0.2, 0));
+  if (extra) {
+    s->par.shear_cf      = 5e-3;
+    s->par.vanished_rate = 1;
+  }
   PetscCall(SweSolverSetUp(s));
   PetscCall(VecDuplicate(s->U, &X));
   PetscCall(VecDuplicate(s->U, &dX));
@@ -44,7 +51,27 @@ static PetscErrorCode CheckJacobian(void)
   PetscCall(PetscRandomCreate(PETSC_COMM_WORLD, &rnd));
   PetscCall(PetscRandomSetInterval(rnd, -0.5, 0.5));
   PetscCall(VecSetRandom(dX, rnd));
-  PetscCall(VecAXPY(X, 1.0, dX)); /* velocities up to 0.5 m/s both ways, elevations moved by up to 0.5 m */
+  PetscCall(VecAXPY(X, extra ? 4.0 : 1.0, dX)); /* velocities up to 0.5 m/s both ways, elevations moved by up to 0.5 m (4x with extra) */
+  if (extra) {                                  /* both terms act at this state: F(both) - F(shear drag only) and F(shear drag only) - F(neither) */
+    PetscReal f, fs, fv;
+    PetscCall(SweAssemble_Private(s, X, NULL, Fp, NULL));
+    PetscCall(VecNorm(Fp, NORM_2, &f));
+    s->par.vanished_rate = 0;
+    PetscCall(SweAssemble_Private(s, X, NULL, Jd, NULL));
+    s->par.shear_cf = 0;
+    PetscCall(SweAssemble_Private(s, X, NULL, Fm, NULL));
+    s->par.shear_cf      = 5e-3;
+    s->par.vanished_rate = 1;
+    PetscCall(VecAXPY(Fp, -1, Jd));
+    PetscCall(VecNorm(Fp, NORM_2, &fv));
+    PetscCall(VecAXPY(Jd, -1, Fm));
+    PetscCall(VecNorm(Jd, NORM_2, &fs));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "two-layer Jacobian state: of the residual %.3e, the shear drag's part %.3e, the vanished layer's %.3e\n",
+                          (double)f, (double)fs, (double)fv));
+    EXPECT(fs > 1e-3 * f && fv > 1e-3 * f,
+           "the shear drag (%g) or the vanished layer's coupling (%g) does not act at the Jacobian's state (residual %g)", (double)fs, (double)fv,
+           (double)f);
+  }
   PetscCall(VecSetRandom(dX, rnd));
   PetscCall(SweAssemble_Private(s, X, NULL, NULL, s->J));
   PetscCall(MatMult(s->J, dX, Jd));
@@ -58,7 +85,7 @@ static PetscErrorCode CheckJacobian(void)
   PetscCall(VecAXPY(Fp, -1, Jd));
   PetscCall(VecNorm(Fp, NORM_2, &err));
   PetscCall(VecGetSize(X, &n));
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "two-layer Jacobian: |J dx - central difference| / |J dx| = %.2e (%" PetscInt_FMT " unknowns)\n",
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "two-layer Jacobian%s: |J dx - central difference| / |J dx| = %.2e (%" PetscInt_FMT " unknowns)\n", what,
                         (double)(err / ref), n));
   EXPECT(err <= 1e-6 * ref, "two-layer Jacobian differs from the central difference by %g relative", (double)(err / ref));
   {
@@ -89,7 +116,7 @@ static PetscErrorCode CheckJacobian(void)
     PetscCall(VecNorm(Jd, NORM_2, &ref));
     PetscCall(VecAXPY(Fp, -1, Jd));
     PetscCall(VecNorm(Fp, NORM_2, &err));
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "two-layer transient Jacobian (shift 1/30 s): |J dx - central difference| / |J dx| = %.2e\n",
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "two-layer transient Jacobian%s (shift 1/30 s): |J dx - central difference| / |J dx| = %.2e\n", what,
                           (double)(err / ref)));
     EXPECT(err <= 1e-6 * ref, "two-layer transient Jacobian differs from the central difference by %g relative", (double)(err / ref));
     PetscCall(VecDestroy(&X0));
@@ -316,7 +343,8 @@ static PetscErrorCode ScenarioFile(void)
 static PetscErrorCode Run(void)
 {
   PetscFunctionBegin;
-  PetscCall(CheckJacobian());
+  PetscCall(CheckJacobian(PETSC_FALSE));
+  PetscCall(CheckJacobian(PETSC_TRUE));
   PetscCall(ScenarioFile());
   PetscCall(MMS());
   PetscFunctionReturn(0);
