@@ -424,9 +424,9 @@ static void Interior2(SweSolver s, const Elem2 *E, PetscReal Re[N2], PetscReal *
 
 /* Quadrature point q of the boundary edge opposite local vertex kk (tag): its weight W, barycentric
    coordinates l, P2 basis phi, point unknowns w and the open end's basin (ctx; a manufactured solution's
-   exact fields and head terms where one is set). */
+   exact fields and head terms where one is set, and its velocity gradients in gu unless NULL). */
 static void EdgePoint2(SweSolver s, const Elem2 *E, PetscInt kk, PetscInt tag, PetscInt q, PetscReal len, BoundaryCtx *ctx, PetscReal *W,
-                       PetscReal l[3], PetscReal phi[6], Cx w[6])
+                       PetscReal l[3], PetscReal phi[6], Cx w[6], PetscReal gu_exact[8])
 {
   const SweParams *p    = &s->par;
   PetscReal        u[4] = {0, 0, 0, 0}, eta = 0, zeta = 0, h = 0, x, y;
@@ -446,6 +446,8 @@ static void EdgePoint2(SweSolver s, const Elem2 *E, PetscInt kk, PetscInt tag, P
   if (s->exact2) {
     PetscReal ue[4], gu[8], lap[4], e[2], ge[4];
     s->exact2(x, y, s->exact2_ctx, ue, gu, lap, e, ge);
+    if (gu_exact)
+      for (PetscInt k = 0; k < 8; k++) gu_exact[k] = gu[k];
     ctx->ebc = e[0];
     ctx->zbc = SweLayerThickness(p->h_min, e[1] + h) - h; /* the exact interface as the layers see it */
     for (PetscInt L = 0; L < 2; L++) {
@@ -481,13 +483,10 @@ static void Boundary2(SweSolver s, const Elem2 *E, PetscInt kk, PetscInt tag, Pe
 
   EdgeSetUp2(s, E, kk, &ctx, &len);
   for (PetscInt q = 0; q < BOGAZ_EDGE_QUAD_NPOINTS; q++) {
-    PetscReal l[3], phi[6], W, D[6][6];
+    PetscReal l[3], phi[6], W, D[6][6], gu[8];
     Cx        w[6], fb[4], gb[2];
-    EdgePoint2(s, E, kk, tag, q, len, &ctx, &W, l, phi, w);
+    EdgePoint2(s, E, kk, tag, q, len, &ctx, &W, l, phi, w, gu);
     if (s->exact2) {
-      PetscReal ue[4], gu[8], lap[4], e[2], ge[4], x, y;
-      SweEdgeQuadPoint(E->xv, kk, q, l, &x, &y);
-      s->exact2(x, y, s->exact2_ctx, ue, gu, lap, e, ge);
       for (PetscInt a = 0; a < 6; a++)
         for (PetscInt k = 0; k < 4; k++) {
           PetscInt L = k / 2, c = k % 2;
@@ -534,7 +533,7 @@ void SweEdgeFluxTwoLayer_Private(SweSolver s, PetscInt t, PetscInt kk, const Pet
   for (PetscInt qp = 0; qp < BOGAZ_EDGE_QUAD_NPOINTS; qp++) {
     PetscReal l[3], phi[6], W;
     Cx        w[6], fb[4], gb[2];
-    EdgePoint2(s, &E, kk, s->ttag[3 * t + kk], qp, len, &ctx, &W, l, phi, w);
+    EdgePoint2(s, &E, kk, s->ttag[3 * t + kk], qp, len, &ctx, &W, l, phi, w, NULL);
     BoundaryPhysics(s, ctx.h, ctx.n, ctx.ebc, ctx.zbc, ctx.hx, ctx.adv_on, ctx.control, w, fb, gb);
     for (PetscInt L = 0; L < 2; L++) q[L] += W * creal(gb[L]);
   }
