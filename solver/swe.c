@@ -537,21 +537,28 @@ static PetscErrorCode SetUpBoundaryTags(SweSolver s)
 
 /* Two layers: each vertex's fraction of the way from the open-south end to the open-north one, by its
    straight-line distances to the nearest vertex of each (0 throughout where the mesh has no open-north end,
-   1 where it has no open-south one): where the start from rest puts the interface between the basins'. */
+   1 where it has no open-south one): where the start from rest puts the interface between the basins'.
+   The open ends' vertices are gathered first (once per edge end, as many as the open edges' ends), so
+   that each vertex scans those only, not the whole boundary. */
 static PetscErrorCode SetUpEndFractions(SweSolver s)
 {
+  PetscInt *ends, n[2] = {0, 0};
+
   PetscFunctionBegin;
   PetscCall(PetscFree(s->endfrac));
   PetscCall(PetscMalloc1(s->nv, &s->endfrac));
+  PetscCall(PetscMalloc1(4 * s->nb, &ends)); /* the open-south ends' vertices from the front, the open-north ones' from 2 nb */
+  for (PetscInt b = 0; b < s->nb; b++) {
+    PetscInt e = s->btag[b] == BOGAZ_BC_OPEN_SOUTH ? 0 : (s->btag[b] == BOGAZ_BC_OPEN_NORTH ? 1 : -1);
+    if (e < 0) continue;
+    for (PetscInt k = 0; k < 2; k++) ends[2 * s->nb * e + n[e]++] = s->bedge[2 * b + k];
+  }
   for (PetscInt i = 0; i < s->nv; i++) {
     PetscReal d[2] = {PETSC_MAX_REAL, PETSC_MAX_REAL}; /* squared, to the open-south and the open-north end */
-    for (PetscInt b = 0; b < s->nb; b++)
-      for (PetscInt k = 0; k < 2; k++) {
-        PetscInt  a = s->bedge[2 * b + k], e = s->btag[b] == BOGAZ_BC_OPEN_SOUTH ? 0 : (s->btag[b] == BOGAZ_BC_OPEN_NORTH ? 1 : -1);
-        PetscReal r2;
-        if (e < 0) continue;
-        r2   = PetscSqr(s->xy[2 * a] - s->xy[2 * i]) + PetscSqr(s->xy[2 * a + 1] - s->xy[2 * i + 1]);
-        d[e] = PetscMin(d[e], r2);
+    for (PetscInt e = 0; e < 2; e++)
+      for (PetscInt j = 0; j < n[e]; j++) {
+        PetscInt a = ends[2 * s->nb * e + j];
+        d[e]       = PetscMin(d[e], PetscSqr(s->xy[2 * a] - s->xy[2 * i]) + PetscSqr(s->xy[2 * a + 1] - s->xy[2 * i + 1]));
       }
     if (d[1] == PETSC_MAX_REAL) s->endfrac[i] = 0;
     else if (d[0] == PETSC_MAX_REAL) s->endfrac[i] = 1;
@@ -560,6 +567,7 @@ static PetscErrorCode SetUpEndFractions(SweSolver s)
       s->endfrac[i] = ds + dn > 0 ? ds / (ds + dn) : 0.5;
     }
   }
+  PetscCall(PetscFree(ends));
   PetscFunctionReturn(0);
 }
 
