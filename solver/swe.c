@@ -862,6 +862,7 @@ static PetscErrorCode SolveTwoLayerPseudo(SweSolver s, SweGuess guess, PetscBool
   KSPConvergedReason kr;
   PetscReal          ref, fn, fnew, dt = s->ptc_dt0, du = 0;
   PetscInt           steps = 0, nlu = 0;
+  PetscBool          reject;
 
   PetscFunctionBegin;
   *converged = PETSC_FALSE;
@@ -890,19 +891,22 @@ static PetscErrorCode SolveTwoLayerPseudo(SweSolver s, SweGuess guess, PetscBool
     PetscCall(KSPGetConvergedReason(ksp, &kr));
     nlu++;
     steps++;
-    if (s->ptc_du > 0) { /* a step that changes a velocity by more than thrice the target is retried with dt / 4 */
+    /* rejected, for a shorter step from the last state (s->F is still its residual): a failed linear solve,
+       a velocity changed by more than thrice the target (-swe_ptc_du), or a residual raised tenfold or
+       not finite */
+    reject = (PetscBool)(kr < 0);
+    if (!reject && s->ptc_du > 0) {
       PetscCall(MaxVelocityChange(s, dU, &du));
-      if (kr >= 0 && du > 3 * s->ptc_du) {
-        dt /= 4;
-        if (dt < 1e-6 * s->ptc_dt0) break;
-        continue;
-      }
+      reject = (PetscBool)(du > 3 * s->ptc_du);
     }
-    PetscCall(VecAXPY(s->U, -1, dU));
-    PetscCall(SweAssemble_Private(s, s->U, NULL, Fn, NULL));
-    PetscCall(VecNorm(Fn, NORM_2, &fnew));
-    if (kr < 0 || !PetscIsNormalReal(fnew) || fnew > 10 * fn) { /* reject: back to the last state (s->F is still its residual), a shorter step */
-      PetscCall(VecAXPY(s->U, 1, dU));
+    if (!reject) {
+      PetscCall(VecAXPY(s->U, -1, dU));
+      PetscCall(SweAssemble_Private(s, s->U, NULL, Fn, NULL));
+      PetscCall(VecNorm(Fn, NORM_2, &fnew));
+      reject = (PetscBool)(!PetscIsNormalReal(fnew) || fnew > 10 * fn);
+      if (reject) PetscCall(VecAXPY(s->U, 1, dU));
+    }
+    if (reject) {
       dt /= 4;
       if (dt < 1e-6 * s->ptc_dt0) break;
       continue;
