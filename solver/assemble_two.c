@@ -12,8 +12,6 @@
 /* Complex-step size: the derivative of an analytic point function f is Im f(x + i h) / h, exact to
    rounding for any h this small (no subtraction; Squire & Trapp 1998, SIAM Review 40). */
 #define CSTEP 1e-30
-/* Rate (1/s) at which the interface unknown of a vanished lower layer is held at the bed. */
-#define BED_PIN_RATE 1e-3
 /* The shear drag (shear_cf) sets in where theta = |u1 - u2|^2 / (g' (H1 + H2)) nears SHEAR_LIMIT, over
    SHEAR_WIDTH: the two layers' equations lose their hyperbolicity at theta ~ 1 (Castro-Diaz et al. 2011,
    J. Sci. Comput. 48), where real flows mix. */
@@ -34,6 +32,11 @@ static Cx        ThicknessDerivC(PetscReal hmin, Cx d) { return 0.5 * (1 + (d - 
    layer (the shallows, where the interface at rest is the bed) may sink below the bed without giving
    the upper layer a thickness beyond the water column, H1 = S(eta - zeta') <= S(eta + h). */
 static Cx InterfaceC(PetscReal hmin, Cx zeta, PetscReal h) { return ThicknessC(hmin, zeta + h) - h; }
+/* SweLowerMass in complex arithmetic: the lower layer's thickness in its continuity. */
+static Cx LowerMassC(PetscReal hmin, Cx d) { return 0.5 * (d + csqrt(d * d + hmin * hmin)); }
+/* Where the lower layer has vanished: sigma = (1 - tanh((zeta + h)/h_min))/2 (1/2 at the bed, e^-40 where the layer is 10 m
+   thick). It weighs the vanished layer's velocity rate and its interface diffusivity. */
+static Cx VanishedC(PetscReal hmin, Cx d) { return 0.5 * (1 - ctanh(d / hmin)); }
 
 /* The registered friction law k(s, H) extended to s + i ds, H + i dH to first order: all the complex
    step needs, since the law gives dk/ds and dk/dH. */
@@ -56,12 +59,15 @@ typedef struct {
    grad psi, g1[2L + c] = -H_L u_Lc. Upper layer: g grad eta + interfacial stress / (rho1 H1) - wind;
    lower layer: (rho1/rho2) g grad eta + (1 - rho1/rho2) g grad zeta - the interfacial stress /(rho2 H2);
    bottom friction on the lower layer with weight theta = 1 - (h_min/H2)^2 and on the upper layer with
-   1 - theta (where the lower layer vanishes the bottom is the upper layer's). */
+   1 - theta (where the lower layer vanishes the bottom is the upper layer's), the interfacial stress with
+   theta (where it vanishes there is no interface). The lower layer's flux carries its mass thickness
+   M(zeta + h) (SweLowerMass), the momentum's divisions H2 = S(zeta + h). */
 static void InteriorPhysics(SweSolver s, const Fixed *P, const Cx w[6], PetscBool adv_on, PetscBool lin, Cx f0[4], Cx g1[4])
 {
   const SweParams *p = &s->par;
   const PetscReal  r = DensityRatio(s), g = p->g, hmin = p->h_min;
   Cx               h2 = ThicknessC(hmin, w[5] + P->h), h1 = ThicknessC(hmin, w[4] - (h2 - P->h)), th = 1 - (hmin / h2) * (hmin / h2);
+  Cx               m2   = LowerMassC(hmin, w[5] + P->h);
   Cx               dz   = ThicknessDerivC(hmin, w[5] + P->h); /* grad zeta' = dz (grad zeta + grad h) - grad h */
   Cx               d[2] = {w[0] - w[2], w[1] - w[3]}, sp1, sp2, spi, k1, k2, ki, vn;
 
@@ -81,22 +87,25 @@ static void InteriorPhysics(SweSolver s, const Fixed *P, const Cx w[6], PetscBoo
     Cx x = ((d[0] * d[0] + d[1] * d[1]) / ((1 - r) * g * (h1 + h2)) - SHEAR_LIMIT) / SHEAR_WIDTH;
     ki += p->shear_cf * spi * (creal(x) > 30 ? x : clog(1 + cexp(x)));
   }
-  /* a vanished lower layer (its unknown interface below the bed: weight (1 - tanh((zeta + h)/h_min))/2, as
-     the bed pin's) has no momentum of its own: its velocity is drawn to the upper layer's at vanished_rate */
-  vn = p->vanished_rate * 0.5 * (1 - ctanh((w[5] + P->h) / hmin));
+  ki *= th;
+  /* a vanished lower layer has no momentum of its own: its velocity is drawn to rest at vanished_rate (weight
+     VanishedC), so that it carries nothing and drags nothing */
+  vn = p->vanished_rate * VanishedC(hmin, w[5] + P->h);
   for (PetscInt c = 0; c < 2; c++) {
     Cx adv1 = adv_on ? w[0] * P->du[0][c][0] + w[1] * P->du[0][c][1] : 0, adv2 = adv_on ? w[2] * P->du[1][c][0] + w[3] * P->du[1][c][1] : 0;
     Cx cor1 = p->coriolis ? (c == 0 ? -p->f * w[1] : p->f * w[0]) : 0, cor2 = p->coriolis ? (c == 0 ? -p->f * w[3] : p->f * w[2]) : 0;
     f0[c]     = adv1 + g * P->ge[c] + cor1 + (1 - th) * k1 * w[c] + ki * d[c] / h1 - s->tau[c] / (p->rho * h1) - P->Fm[c];
-    f0[2 + c] = adv2 + r * g * P->ge[c] + (1 - r) * g * (dz * (P->gz[c] + P->gh[c]) - P->gh[c]) + cor2 + th * k2 * w[2 + c] - r * ki * d[c] / h2 -
-                vn * d[c] - P->Fm[2 + c];
+    f0[2 + c] = adv2 + r * g * P->ge[c] + (1 - r) * g * (dz * (P->gz[c] + P->gh[c]) - P->gh[c]) + cor2 + th * k2 * w[2 + c] - r * ki * d[c] / h2 +
+                vn * w[2 + c] - P->Fm[2 + c];
     g1[c]     = -h1 * w[c];
-    g1[2 + c] = -h2 * w[2 + c];
+    g1[2 + c] = -m2 * w[2 + c];
   }
 }
 
 /* The manufactured solution's forcing at (x, y): the strong form of the same equations at the exact
-   fields (viscosity nu lap u), and the continuity sources div(H_L u_L). */
+   fields (viscosity nu lap u), and the continuity sources div(H_L u_L). The interface diffusion of a vanished
+   lower layer is left out: it acts where the lower layer vanishes, and a manufactured lower layer many h_min
+   thick gives it a weight below e^-40. */
 static void ExactForcing(SweSolver s, PetscReal x, PetscReal y, Fixed *P)
 {
   const SweParams *p = &s->par;
@@ -121,10 +130,11 @@ static void ExactForcing(SweSolver s, PetscReal x, PetscReal y, Fixed *P)
     PetscReal zh = SweLayerThickness(p->h_min, e[1] + P->h) - P->h, dz = ThicknessDeriv(p->h_min, e[1] + P->h);
     dd[0] = e[0] - zh;
     dd[1] = e[1] + P->h;
-    for (PetscInt L = 0; L < 2; L++) H[L] = SweLayerThickness(p->h_min, dd[L]);
+    H[0]  = SweLayerThickness(p->h_min, dd[0]);
+    H[1]  = SweLowerMass(p->h_min, dd[1]);
     for (PetscInt d = 0; d < 2; d++) {
       gH[0][d] = ThicknessDeriv(p->h_min, dd[0]) * (ge[d] - (dz * (ge[2 + d] + P->gh[d]) - P->gh[d]));
-      gH[1][d] = ThicknessDeriv(p->h_min, dd[1]) * (ge[2 + d] + P->gh[d]);
+      gH[1][d] = SweLowerMassDeriv(p->h_min, dd[1]) * (ge[2 + d] + P->gh[d]);
     }
   }
   for (PetscInt L = 0; L < 2; L++) P->S[L] = H[L] * (gu[4 * L] + gu[4 * L + 3]) + u[2 * L] * gH[L][0] + u[2 * L + 1] * gH[L][1];
@@ -204,6 +214,8 @@ static void BoundaryPhysics(SweSolver s, PetscReal h, const PetscReal n[2], Pets
   Cx zh = InterfaceC(p->h_min, w[5], h), H[2] = {ThicknessC(p->h_min, w[4] - zh), ThicknessC(p->h_min, w[5] + h)}, pr[2], un[2], sin_[2], zb = zbc,
      head[2];
   PetscReal Hbc[2] = {SweLayerThickness(p->h_min, ebc - zbc), SweLayerThickness(p->h_min, zbc + h)};
+  Cx        Hq[2]  = {H[0], LowerMassC(p->h_min, w[5] + h)}; /* the thicknesses the layers' fluxes carry, the basin's below */
+  PetscReal Hqb[2] = {Hbc[0], SweLowerMass(p->h_min, zbc + h)};
 
   for (PetscInt L = 0; L < 2; L++) {
     un[L]   = w[2 * L] * n[0] + w[2 * L + 1] * n[1];
@@ -249,7 +261,7 @@ static void BoundaryPhysics(SweSolver s, PetscReal h, const PetscReal n[2], Pets
     fb[2 * L + 1] = -pr[L] * n[1];
     /* upwind thickness: an inflowing layer brings the basin's thickness of it (none of a layer the basin
        does not hold at this depth), an outflowing one its own */
-    gb[L] = (sin_[L] * (control ? SMin(Hbc[L], H[L], p->h_min) : Hbc[L]) + (1 - sin_[L]) * H[L]) * un[L];
+    gb[L] = (sin_[L] * (control ? SMin(Hqb[L], Hq[L], p->h_min) : Hqb[L]) + (1 - sin_[L]) * Hq[L]) * un[L];
   }
 }
 
@@ -319,7 +331,7 @@ static void Interior2(SweSolver s, const Elem2 *E, PetscReal Re[N2], PetscReal *
   for (PetscInt q = 0; q < BOGAZ_TRI_QUAD_NPOINTS; q++) {
     const PetscReal *l = BogazTriQuadPoints[q];
     const PetscReal  W = BogazTriQuadWeights[q] * E->A;
-    PetscReal   phi[6], dphi[6][2], u[4] = {0, 0, 0, 0}, ud[4] = {0, 0, 0, 0}, eta = 0, zeta = 0, etad = 0, zetad = 0, D[8][6], dH[2][2], pin, dpin;
+    PetscReal   phi[6], dphi[6][2], u[4] = {0, 0, 0, 0}, ud[4] = {0, 0, 0, 0}, eta = 0, zeta = 0, etad = 0, zetad = 0, D[8][6], dH[2][2], dM, kv, dkv;
     Fixed       P;
     Cx          w[6], f0[4], g1[4];
     InteriorCtx ctx;
@@ -360,31 +372,31 @@ static void Interior2(SweSolver s, const Elem2 *E, PetscReal Re[N2], PetscReal *
     w[4] = eta;
     w[5] = zeta;
     InteriorPhysics(s, &P, w, adv_on, s->linearised, f0, g1);
-    /* the layers' thicknesses in eta and zeta: H1 = S(eta - zeta), H2 = S(zeta + h) */
+    /* the layers' thicknesses in eta and zeta: H1 = S(eta - zeta'), H2 = S(zeta + h); the lower layer's mass M(zeta + h) */
     dH[1][0] = 0;
-    dH[1][1] = ThicknessDeriv(p->h_min, zeta + P.h); /* also d zeta' / d zeta */
+    dH[1][1] = ThicknessDeriv(p->h_min, zeta + P.h); /* d zeta' / d zeta */
     dH[0][0] = ThicknessDeriv(p->h_min, eta - (SweLayerThickness(p->h_min, zeta + P.h) - P.h));
     dH[0][1] = -dH[0][0] * dH[1][1];
+    dM       = SweLowerMassDeriv(p->h_min, zeta + P.h);
     {
-      /* the unknown zeta of a vanished lower layer, which its continuity no longer determines (dH2/dzeta
-         -> 0 below the bed), relaxed to the interface the layers see at the rate BED_PIN_RATE where it
-         lies below the bed: pin = rate sigma (zeta - zeta'), sigma = (1 - tanh((zeta + h)/h_min))/2
-         (e^-40 where the lower layer is 10 m thick) */
-      PetscReal d = zeta + P.h, th = PetscTanhReal(d / p->h_min), sg = 0.5 * (1 - th), dsg = -0.5 * (1 - th * th) / p->h_min;
-      PetscReal e = zeta - (SweLayerThickness(p->h_min, d) - P.h);
-      pin         = BED_PIN_RATE * sg * e;
-      dpin        = BED_PIN_RATE * (dsg * e + sg * (1 - dH[1][1]));
+      /* the unknown zeta of a vanished lower layer, which its continuity no longer determines (dM/dzeta -> 0
+         below the bed), set by a diffusion of the interface there: the flux -kappa sigma grad zeta in the lower
+         layer's continuity (sigma: VanishedC). A flux, so the lower layer keeps its mass: zeta is carried on
+         level from where the layer is thick, and nothing is added to the layer or taken from it. */
+      PetscReal th = PetscTanhReal((zeta + P.h) / p->h_min);
+      kv           = p->vanished_diffusivity * 0.5 * (1 - th);
+      dkv          = -p->vanished_diffusivity * 0.5 * (1 - th * th) / p->h_min;
     }
     for (PetscInt a = 0; a < 6; a++)
       for (PetscInt L = 0; L < 2; L++)
         for (PetscInt c = 0; c < 2; c++)
           Re[4 * a + 2 * L + c] +=
             W * (phi[a] * (ud[2 * L + c] + creal(f0[2 * L + c])) + nu * (dphi[a][0] * P.du[L][c][0] + dphi[a][1] * P.du[L][c][1]));
-    for (PetscInt L = 0; L < 2; L++)
-      for (PetscInt i = 0; i < 3; i++)
-        Re[24 + 3 * L + i] += W * sc *
-                              (E->gl[i][0] * creal(g1[2 * L]) + E->gl[i][1] * creal(g1[2 * L + 1]) +
-                               l[i] * (dH[L][0] * etad + dH[L][1] * zetad - P.S[L] + (L ? pin : 0)));
+    for (PetscInt i = 0; i < 3; i++) {
+      Re[24 + i] += W * sc * (E->gl[i][0] * creal(g1[0]) + E->gl[i][1] * creal(g1[1]) + l[i] * (dH[0][0] * etad + dH[0][1] * zetad - P.S[0]));
+      Re[27 + i] +=
+        W * sc * (E->gl[i][0] * (creal(g1[2]) + kv * P.gz[0]) + E->gl[i][1] * (creal(g1[3]) + kv * P.gz[1]) + l[i] * (dM * zetad - P.S[1]));
+    }
     if (!Je) continue;
     ctx.P      = &P;
     ctx.adv_on = adv_on;
@@ -416,8 +428,11 @@ static void Interior2(SweSolver s, const Elem2 *E, PetscReal Re[N2], PetscReal *
           Je[(24 + 3 * L + i) * N2 + 24 + j] +=
             W * sc * (E->gl[i][0] * D[4 + 2 * L][4] + E->gl[i][1] * D[4 + 2 * L + 1][4] + shift * l[i] * dH[L][0]) * l[j];
           Je[(24 + 3 * L + i) * N2 + 27 + j] +=
-            W * sc * (E->gl[i][0] * D[4 + 2 * L][5] + E->gl[i][1] * D[4 + 2 * L + 1][5] + l[i] * (shift * dH[L][1] + (L ? dpin : 0))) * l[j];
+            W * sc * (E->gl[i][0] * D[4 + 2 * L][5] + E->gl[i][1] * D[4 + 2 * L + 1][5] + shift * l[i] * (L ? dM : dH[0][1])) * l[j];
         }
+      for (PetscInt i = 0; i < 3; i++) /* the interface diffusion: kappa sigma grad zeta, sigma's change with zeta */
+        Je[(27 + i) * N2 + 27 + j] +=
+          W * sc * (kv * (E->gl[i][0] * E->gl[j][0] + E->gl[i][1] * E->gl[j][1]) + dkv * l[j] * (E->gl[i][0] * P.gz[0] + E->gl[i][1] * P.gz[1]));
     }
   }
 }

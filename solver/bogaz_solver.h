@@ -41,7 +41,9 @@ typedef struct {
   PetscReal interface_depth_north; /* interface depth below z = 0 in the open-north basin, m */
   PetscReal interface_depth_south; /* interface depth below z = 0 in the open-south basin, m */
   PetscReal shear_cf;              /* interfacial drag added beyond the two layers' hyperbolicity limit (0: none) */
-  PetscReal vanished_rate;         /* rate at which a vanished lower layer's velocity is drawn to the upper one's, 1/s (0: not) */
+  PetscReal vanished_rate;         /* rate at which a vanished lower layer's velocity is drawn to rest, 1/s (0: not) */
+  PetscReal vanished_diffusivity;  /* diffusivity of the interface where the lower layer vanishes, m^2/s (> 0: it determines the
+                                      interface there, which the lower layer's continuity no longer does) */
 } SweParams;
 
 /* Defaults: see FORMAT.md ("Parameters"). Not collective. */
@@ -120,8 +122,9 @@ PetscErrorCode SweSolverGetResidualHistory(SweSolver s, PetscInt *n, const Petsc
 PetscErrorCode SweSolverGetFields(SweSolver s, PetscReal u[], PetscReal v[], PetscReal eta[], PetscReal u_edge[], PetscReal v_edge[]);
 /* Moving layers: 1, or 2 with the column "two-layer" (after SetUp). */
 PetscErrorCode SweSolverGetLayerCount(SweSolver s, PetscInt *nl);
-/* Two-layer column: copy of the lower layer's nodal u, v and interface elevation zeta (m, nv each) and
-   its edge-midpoint u, v (ne each) on every rank; any may be NULL. Errors with one layer. */
+/* Two-layer column: copy of the lower layer's nodal u, v and interface elevation (m, nv each) and its
+   edge-midpoint u, v (ne each) on every rank; any may be NULL. The interface is the unknown zeta, at the bed
+   where that lies below it (a vanished lower layer's unknown may). Errors with one layer. */
 PetscErrorCode SweSolverGetLowerFields(SweSolver s, PetscReal u[], PetscReal v[], PetscReal zeta[], PetscReal u_edge[], PetscReal v_edge[]);
 /* Global state vector (borrowed) and the number of unknowns. */
 PetscErrorCode SweSolverGetState(SweSolver s, Vec *U);

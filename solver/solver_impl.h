@@ -90,14 +90,20 @@ void SweElementTwoLayer_Private(SweSolver s, PetscInt t, const PetscScalar *X, c
 void SweEdgeFluxTwoLayer_Private(SweSolver s, PetscInt t, PetscInt kk, const PetscScalar *X, PetscReal q[2]);
 /* The state at rest: zero velocity and surface, the interface (two layers) at its start-up depth. */
 PetscErrorCode SweRestState_Private(SweSolver s, Vec U);
-/* The two layers' thicknesses (m) at surface eta, interface unknown zeta and depth h: H2 = S(zeta + h),
-   H1 = S(eta - zeta') with zeta' = H2 - h the interface the layers see (zeta where the lower layer is
-   thick, at the bed plus the lower layer's regularised minimum where it vanishes), so that H1 never
-   exceeds the water column. The kernels' complex form is assemble_two.c's. */
+/* The lower layer's thickness as its continuity carries it, from d = zeta + h (m): M = (d + sqrt(d^2 + h_min^2))/2,
+   d where the layer is thick (error h_min^2/(4 d)), falling to 0 (as h_min^2/(4 |d|)) where it vanishes, so that
+   a vanished lower layer holds and carries no water; its momentum divides by S(d) >= h_min instead. */
+static inline PetscReal SweLowerMass(PetscReal hmin, PetscReal d) { return 0.5 * (d + PetscSqrtReal(d * d + hmin * hmin)); }
+static inline PetscReal SweLowerMassDeriv(PetscReal hmin, PetscReal d) { return 0.5 * (1 + d / PetscSqrtReal(d * d + hmin * hmin)); }
+
+/* The thicknesses (m) that the two layers' continuity carries at surface eta, interface unknown zeta and depth
+   h: H1 = S(eta - zeta') with zeta' = S(zeta + h) - h the interface the layers see (zeta where the lower layer
+   is thick, at the bed plus h_min where it vanishes), so that H1 never exceeds the water column; H2 = M(zeta + h)
+   (SweLowerMass). The kernels' complex form is assemble_two.c's. */
 static inline void SweLayerThicknesses(PetscReal hmin, PetscReal eta, PetscReal zeta, PetscReal h, PetscReal H[2])
 {
-  H[1] = SweLayerThickness(hmin, zeta + h);
-  H[0] = SweLayerThickness(hmin, eta - (H[1] - h));
+  H[0] = SweLayerThickness(hmin, eta - (SweLayerThickness(hmin, zeta + h) - h));
+  H[1] = SweLowerMass(hmin, zeta + h);
 }
 
 /* Interface elevation (m) at the start from rest of a two-layer solve, at depth h and a fraction f of the way

@@ -406,8 +406,9 @@ static PetscErrorCode Run(int argc, char **argv)
     PetscInt nl;
     PetscCall(SweSolverGetLayerCount(s, &nl));
     PetscCheck(nl == 1, PETSC_COMM_WORLD, PETSC_ERR_SUP,
-               "-swe_column two-layer: the two-layer steady solve does not yet converge on a strait whose lower layer vanishes in the "
-               "shallows (solver/FORMAT.md, \"Two-layer column\"); use the library (SweSolverSetColumn) or a single-layer column");
+               "-swe_column two-layer: the two-layer exchange on a strait is not yet validated (on the Bosphorus its upper layer carries "
+               "about 2.6 times the measured flux at the mean delta eta and its lower layer a twentieth: README, \"Two-layer currents\"); "
+               "use the library (SweSolverSetColumn) or a single-layer column");
   }
   PetscCall(Report(s, mesh, BogazToolWallTime() - t0));
   PetscCall(SweScenarioWriterCreate(PETSC_COMM_WORLD, args.out, mesh, nst, stations, cl->n, cl->xy, &w));

@@ -141,6 +141,7 @@ PetscErrorCode SweParamsDefault(SweParams *p)
   p->interface_depth_south = 25;  /* Sea of Marmara: the halocline at ~25 m */
   p->shear_cf              = 0;
   p->vanished_rate         = 0;
+  p->vanished_diffusivity  = 1; /* FORMAT.md: small enough for the lock exchange's dense front; 10 m^2/s diverged there */
   PetscCall(PetscStrncpy(p->friction, "quadratic", sizeof(p->friction)));
   PetscCall(PetscStrncpy(p->column, "upper-layer", sizeof(p->column)));
   PetscCall(PetscStrncpy(p->level_datum, "south", sizeof(p->level_datum)));
@@ -286,6 +287,7 @@ static PetscErrorCode CheckParams(SweSolver s)
     CHECKNONNEG(p->interface_depth_south, "interface depth at the open-south end");
     CHECKNONNEG(p->shear_cf, "interfacial drag beyond the hyperbolicity limit");
     CHECKNONNEG(p->vanished_rate, "vanished lower layer's velocity rate");
+    CHECKPOS(p->vanished_diffusivity, "vanished lower layer's interface diffusivity");
     PetscCheck(PetscIsNormalReal(p->rho_lower) && p->rho_lower >= p->rho, s->comm, PETSC_ERR_ARG_OUTOFRANGE,
                "lower-layer density %g kg/m^3 must be finite and at least the upper layer's %g kg/m^3", (double)p->rho_lower, (double)p->rho);
     PetscCheck(p->rho_lower > p->rho || p->interface_drag > 0 || p->interface_cf > 0, s->comm, PETSC_ERR_ARG_OUTOFRANGE,
@@ -342,8 +344,10 @@ PetscErrorCode SweSolverSetFromOptions(SweSolver s)
   PetscCall(PetscOptionsReal("-swe_shear_cf",
                              "two-layer: interfacial drag coefficient added where the layers' shear nears their hyperbolicity limit (0: none)",
                              "SweParams", p->shear_cf, &p->shear_cf, NULL));
-  PetscCall(PetscOptionsReal("-swe_vanished_rate", "two-layer: rate drawing a vanished lower layer's velocity to the upper one's (1/s; 0: none)",
-                             "SweParams", p->vanished_rate, &p->vanished_rate, NULL));
+  PetscCall(PetscOptionsReal("-swe_vanished_rate", "two-layer: rate drawing a vanished lower layer's velocity to rest (1/s; 0: none)", "SweParams",
+                             p->vanished_rate, &p->vanished_rate, NULL));
+  PetscCall(PetscOptionsReal("-swe_vanished_diffusivity", "two-layer: diffusivity of the interface where the lower layer vanishes (m^2/s, > 0)",
+                             "SweParams", p->vanished_diffusivity, &p->vanished_diffusivity, NULL));
   PetscCall(PetscOptionsReal("-swe_rho_air", "air density (kg/m^3)", "SweParams", p->rho_air, &p->rho_air, NULL));
   PetscCall(PetscOptionsReal("-swe_wind_cd", "wind drag coefficient", "SweParams", p->wind_cd, &p->wind_cd, NULL));
   PetscCall(PetscOptionsReal("-swe_u_ref", "speed of the linearised start-up friction (m/s)", "SweParams", p->u_ref, &p->u_ref, NULL));
@@ -995,6 +999,8 @@ PetscErrorCode SweSolverGetLowerFields(SweSolver s, PetscReal u[], PetscReal v[]
   PetscFunctionBegin;
   PetscCheck(s->setup && s->nl == 2, s->comm, PETSC_ERR_ARG_WRONGSTATE, "the solver has no lower layer (column '%s')", s->par.column);
   PetscCall(GetLayerFields(s, 1, u, v, zeta, ue, ve));
+  if (zeta)
+    for (PetscInt i = 0; i < s->nv; i++) zeta[i] = PetscMax(zeta[i], -s->depth[i]);
   PetscFunctionReturn(0);
 }
 

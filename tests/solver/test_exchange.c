@@ -113,6 +113,11 @@ static PetscErrorCode LockExchange(void)
   PetscCall(Exchange(s, de[2], PETSC_FALSE, q[2], &steps));
   EXPECT((q[1][0] + q[1][1]) * (q[2][0] + q[2][1]) < 0, "delta eta %g and %g m do not bracket zero net flux (%g, %g m3/s)", (double)de[1],
          (double)de[2], (double)(q[1][0] + q[1][1]), (double)(q[2][0] + q[2][1]));
+  if (!((q[1][0] + q[1][1]) * (q[2][0] + q[2][1]) < 0)) { /* no secant to take: the failure is reported */
+    PetscCall(SweSolverDestroy(&s));
+    PetscCall(BogazMeshDestroy(&mesh));
+    PetscFunctionReturn(0);
+  }
   d0 = de[1] - (q[1][0] + q[1][1]) * (de[2] - de[1]) / ((q[2][0] + q[2][1]) - (q[1][0] + q[1][1]));
   PetscCall(Exchange(s, d0, PETSC_FALSE, q[0], &steps));
   x0 = 0.5 * (q[0][0] - q[0][1]);

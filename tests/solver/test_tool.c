@@ -113,7 +113,7 @@ static PetscErrorCode Run(void)
   PetscCall(Expect("--delta-eta 0,abc", "abc"));
   PetscCall(Expect("--delta-eta -3", "-3"));
   PetscCall(Expect("--viscosity nan", "viscosity"));
-  PetscCall(Expect("--resolution 250 -swe_column two-layer", "the two-layer steady solve does not yet converge"));
+  PetscCall(Expect("--resolution 250 -swe_column two-layer", "the two-layer exchange on a strait is not yet validated"));
   PetscCall(Expect("--wind 12", "SPEED@FROM_DEG"));
   PetscCall(Expect("--friction sand", "sand"));
   PetscCall(Expect("--mesh does-not-exist.h5", "does-not-exist.h5"));

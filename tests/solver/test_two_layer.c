@@ -17,10 +17,46 @@ static PetscReal SlopedDepth(PetscReal x, PetscReal y, void *ctx)
   return 20 + 0.002 * x + 2 * PetscSinReal(y / 150);
 }
 
+/* Each layer's continuity rows at the state X sum to the row scale times its outflow through the open ends, as
+   SweSolverComputeBoundaryFluxLayer has it: the discrete continuity adds no water to a layer and takes none
+   (the interface diffusion of a vanished lower layer is a flux). The state becomes the solver's. */
+static PetscErrorCode CheckBudget(SweSolver s, Vec X, Vec F, const char *what)
+{
+  const PetscScalar *f;
+  PetscReal          sum[2] = {0, 0}, out[2], scale[2] = {0, 0};
+  Vec                U;
+
+  PetscFunctionBegin;
+  PetscCall(SweSolverGetState(s, &U));
+  PetscCall(VecCopy(X, U));
+  PetscCall(SweAssemble_Private(s, X, NULL, F, NULL));
+  PetscCall(VecGetArrayRead(F, &f));
+  for (PetscInt i = 0; i < s->nv; i++)
+    for (PetscInt L = 0; L < 2; L++) {
+      PetscInt r = SweDofEtaLayer(s, i, L);
+      sum[L] += f[r];
+      scale[L] += PetscAbsReal(f[r]);
+    }
+  PetscCall(VecRestoreArrayRead(F, &f));
+  for (PetscInt L = 0; L < 2; L++) {
+    PetscReal qn, qs;
+    PetscCall(SweSolverComputeBoundaryFluxLayer(s, L, BOGAZ_BC_OPEN_NORTH, &qn));
+    PetscCall(SweSolverComputeBoundaryFluxLayer(s, L, BOGAZ_BC_OPEN_SOUTH, &qs));
+    out[L] = s->sc * (qn + qs);
+    PetscCall(PetscPrintf(
+      PETSC_COMM_WORLD, "two-layer budget%s: layer %" PetscInt_FMT " continuity rows sum %.6e, row scale x outflow %.6e (rows' absolute sum %.3e)\n",
+      what, L, (double)sum[L], (double)out[L], (double)scale[L]));
+    EXPECT(PetscAbsReal(sum[L] - out[L]) <= 1e-10 * scale[L], "two-layer budget: layer %" PetscInt_FMT " rows sum to %g, the outflow to %g", L,
+           (double)sum[L], (double)out[L]);
+  }
+  PetscFunctionReturn(0);
+}
+
 /* The assembled Jacobian against central differences of the residual at a state with shear, interface
    slope, inflow and outflow on both ends; with extra, also with the shear drag beyond the hyperbolicity
    limit and the vanished lower layer's velocity coupling, at a state with four times the perturbation
-   (velocities up to 2 m/s both ways, beyond the limit) where both change the residual. */
+   (velocities up to 2 m/s both ways, beyond the limit) where both change the residual, as does the vanished
+   layer's interface diffusion. At the same state, each layer's budget (CheckBudget). */
 static PetscErrorCode CheckJacobian(PetscBool extra)
 {
   const char *what = extra ? " with the shear drag and the vanished layer's coupling" : "";
@@ -52,8 +88,9 @@ static PetscErrorCode CheckJacobian(PetscBool extra)
   PetscCall(PetscRandomSetInterval(rnd, -0.5, 0.5));
   PetscCall(VecSetRandom(dX, rnd));
   PetscCall(VecAXPY(X, extra ? 4.0 : 1.0, dX)); /* velocities up to 0.5 m/s both ways, elevations moved by up to 0.5 m (4x with extra) */
-  if (extra) {                                  /* both terms act at this state: F(both) - F(shear drag only) and F(shear drag only) - F(neither) */
-    PetscReal f, fs, fv;
+  if (extra) { /* the terms act at this state: F(both) - F(shear drag only) and F(shear drag only) - F(neither); the interface diffusion
+                 in the lower layer's continuity rows (norm fz), F(kappa) - F(kappa/1000) */
+    PetscReal f, fs, fv, fk, fz = 0, kappa = s->par.vanished_diffusivity;
     PetscCall(SweAssemble_Private(s, X, NULL, Fp, NULL));
     PetscCall(VecNorm(Fp, NORM_2, &f));
     s->par.vanished_rate = 0;
@@ -66,12 +103,30 @@ static PetscErrorCode CheckJacobian(PetscBool extra)
     PetscCall(VecNorm(Fp, NORM_2, &fv));
     PetscCall(VecAXPY(Jd, -1, Fm));
     PetscCall(VecNorm(Jd, NORM_2, &fs));
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "two-layer Jacobian state: of the residual %.3e, the shear drag's part %.3e, the vanished layer's %.3e\n",
-                          (double)f, (double)fs, (double)fv));
-    EXPECT(fs > 1e-3 * f && fv > 1e-3 * f,
-           "the shear drag (%g) or the vanished layer's coupling (%g) does not act at the Jacobian's state (residual %g)", (double)fs, (double)fv,
-           (double)f);
+    s->par.vanished_diffusivity = 1e-3 * kappa;
+    PetscCall(SweAssemble_Private(s, X, NULL, Jd, NULL));
+    s->par.vanished_diffusivity = kappa;
+    PetscCall(SweAssemble_Private(s, X, NULL, Fp, NULL));
+    PetscCall(VecAXPY(Jd, -1, Fp));
+    PetscCall(VecNorm(Jd, NORM_2, &fk));
+    fk /= 1 - 1e-3;
+    {
+      const PetscScalar *a;
+      PetscCall(VecGetArrayRead(Fp, &a));
+      for (PetscInt i = 0; i < s->nv; i++) fz += PetscSqr(a[SweDofEtaLayer(s, i, 1)]);
+      PetscCall(VecRestoreArrayRead(Fp, &a));
+      fz = PetscSqrtReal(fz);
+    }
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD,
+                          "two-layer Jacobian state: of the residual %.3e, the shear drag's part %.3e, the vanished layer's rate %.3e; of the lower "
+                          "layer's continuity rows %.3e, the interface diffusion's part %.3e\n",
+                          (double)f, (double)fs, (double)fv, (double)fz, (double)fk));
+    EXPECT(fs > 1e-3 * f && fv > 1e-3 * f && fk > 1e-3 * fz,
+           "the shear drag (%g), the vanished layer's rate (%g) or its interface diffusion (%g of the lower continuity's %g) does not act at the "
+           "Jacobian's state (residual %g)",
+           (double)fs, (double)fv, (double)fk, (double)fz, (double)f);
   }
+  PetscCall(CheckBudget(s, X, Fp, what));
   PetscCall(VecSetRandom(dX, rnd));
   PetscCall(SweAssemble_Private(s, X, NULL, NULL, s->J));
   PetscCall(MatMult(s->J, dX, Jd));
@@ -178,6 +233,18 @@ static void Exact2(PetscReal x, PetscReal y, void *ctx, PetscReal u[4], PetscRea
   ge[3]  = -0.3 * b * PetscSinReal(b * y);
 }
 
+/* The march of a manufactured solution starts with the basins' interface at the exact one's mean depth, 8 m: the
+   default basins (25 and 100 m, below this channel's bed) would start it with no lower layer, which the
+   manufactured sources then have to fill to 12-16 m: a test of the march through a vanishing layer (the lock
+   exchange's and the strait's), not of the discretisation's orders. */
+static PetscErrorCode MMSStart(SweSolver s)
+{
+  PetscFunctionBegin;
+  s->par.interface_depth_north = 8;
+  s->par.interface_depth_south = 8;
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode MMSLevel(PetscInt lev, PetscReal *eu, PetscReal *ee, PetscReal *ez, PetscInt *its)
 {
   BogazMesh        mesh;
@@ -196,6 +263,7 @@ static PetscErrorCode MMSLevel(PetscInt lev, PetscReal *eu, PetscReal *ee, Petsc
   PetscCall(BogazMeshGetTriangles(mesh, &tri));
   PetscCall(SweSolverCreate(PETSC_COMM_WORLD, mesh, &s));
   PetscCall(SweSolverSetColumn(s, "two-layer", 8));
+  PetscCall(MMSStart(s));
   PetscCall(SweSolverSetFromOptions(s));
   PetscCall(SweSolverSetWind(s, 10, 30));
   PetscCall(SweSolverSetExactTwoLayer(s, Exact2, NULL));
@@ -284,6 +352,7 @@ static PetscErrorCode ScenarioFile(void)
   PetscCall(BogazMeshGetEdges(mesh, &ne, NULL, NULL));
   PetscCall(SweSolverCreate(PETSC_COMM_WORLD, mesh, &s));
   PetscCall(SweSolverSetColumn(s, "two-layer", 8));
+  PetscCall(MMSStart(s));
   PetscCall(SweSolverSetFromOptions(s));
   PetscCall(SweSolverSetExactTwoLayer(s, Exact2, NULL));
   PetscCall(SweSolverSolveSteady(s, SWE_GUESS_LINEAR, &conv));
