@@ -383,9 +383,9 @@ static void Interior2(SweSolver s, const Elem2 *E, PetscReal Re[N2], PetscReal *
          below the bed), set by a diffusion of the interface there: the flux -kappa sigma grad zeta in the lower
          layer's continuity (sigma: VanishedC). A flux, so the lower layer keeps its mass: zeta is carried on
          level from where the layer is thick, and nothing is added to the layer or taken from it. */
-      PetscReal th = PetscTanhReal((zeta + P.h) / p->h_min);
-      kv           = p->vanished_diffusivity * 0.5 * (1 - th);
-      dkv          = -p->vanished_diffusivity * 0.5 * (1 - th * th) / p->h_min;
+      Cx v = VanishedC(p->h_min, zeta + P.h + I * CSTEP); /* sigma and its derivative in zeta, by a complex step */
+      kv   = p->vanished_diffusivity * creal(v);
+      dkv  = p->vanished_diffusivity * cimag(v) / CSTEP;
     }
     for (PetscInt a = 0; a < 6; a++)
       for (PetscInt L = 0; L < 2; L++)
