@@ -94,6 +94,7 @@ static PetscErrorCode LockExchange(void)
   SweSolver s;
   PetscReal de[3] = {0, 0.15, 0.16}, q[3][2], gp, qaf, d0, x0, z[3], hth;
   PetscInt  steps;
+  PetscBool bracket;
 
   PetscFunctionBegin;
   PetscCall(ChannelMesh(LX, BEND, 80, 6, Width, Depth, NULL, &mesh));
@@ -111,9 +112,10 @@ static PetscErrorCode LockExchange(void)
   /* the level difference of zero net flux, by the secant between two solves that bracket it */
   PetscCall(Exchange(s, de[1], PETSC_TRUE, q[1], &steps));
   PetscCall(Exchange(s, de[2], PETSC_FALSE, q[2], &steps));
-  EXPECT((q[1][0] + q[1][1]) * (q[2][0] + q[2][1]) < 0, "delta eta %g and %g m do not bracket zero net flux (%g, %g m3/s)", (double)de[1],
-         (double)de[2], (double)(q[1][0] + q[1][1]), (double)(q[2][0] + q[2][1]));
-  if (!((q[1][0] + q[1][1]) * (q[2][0] + q[2][1]) < 0)) { /* no secant to take: the failure is reported */
+  bracket = (PetscBool)((q[1][0] + q[1][1]) * (q[2][0] + q[2][1]) < 0);
+  EXPECT(bracket, "delta eta %g and %g m do not bracket zero net flux (%g, %g m3/s)", (double)de[1], (double)de[2], (double)(q[1][0] + q[1][1]),
+         (double)(q[2][0] + q[2][1]));
+  if (!bracket) { /* no secant to take: the failure is reported */
     PetscCall(SweSolverDestroy(&s));
     PetscCall(BogazMeshDestroy(&mesh));
     PetscFunctionReturn(0);
