@@ -169,8 +169,11 @@ PetscErrorCode SweSolverCreate(MPI_Comm comm, BogazMesh mesh, SweSolver *s)
   S->rtol_ref      = 1e-10;
   S->nl            = 1;
   S->ptc_dt0       = 10;
-  S->ptc_max_steps = 2000; /* the Bosphorus at 80 m took 318-389 */
-  S->ptc_du        = 0.1;  /* m/s: SER held the strait's step at 2 s for hundreds of steps */
+  S->ptc_max_steps = 2000; /* the Bosphorus at 80 m takes 67-152 (delta eta -0.2 to 0.77 m) */
+  /* m/s: SER held the strait's step at 2 s for hundreds of steps; on the Bosphorus at 80 m, delta eta 0.35 m,
+     0.1 took 318 steps, 0.3 117, 0.5 90, 1 75, 2 99 (the same state): a thin lower layer's velocity in the
+     deep pockets sets the largest change, and a smaller target follows its sloshing */
+  S->ptc_du = 1;
   PetscCall(PetscLogEventRegister("SweResidual", PETSC_OBJECT_CLASSID, &S->ev_res));
   PetscCall(PetscLogEventRegister("SweJacobian", PETSC_OBJECT_CLASSID, &S->ev_jac));
   *s = S;

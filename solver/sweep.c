@@ -166,9 +166,11 @@ static PetscErrorCode SolveSweep(SweSweep sw, SweSolver s, SweScenarioWriter w)
   Branch    b    = {NULL, 0, PETSC_FALSE};
 
   PetscFunctionBegin;
-  /* two layers: every scenario from rest. On the Bosphorus at 80 m the pseudo-time march from the state at
-     delta eta 0.2 m to 0.325 m had taken 656 steps and was not converged (|F| 241), against 318 from rest,
-     and Newton from it diverged (its steady Jacobian is near-singular without the march's time term). */
+  /* two layers: every scenario from rest, so that a scenario does not depend on the sweep's other values.
+     The two-layer steady state need not be unique (the lock exchange's, README "Two-layer currents"): on
+     the straight test strait (200 m) the march from the state at delta eta 0.1 m to 0.35 m took 1,407
+     steps and reached a state 0.06 % off in flux from the one reached from rest in 31. On the Bosphorus at
+     80 m the march from a neighbour 0.05-0.15 m away took 19-107 steps against 74-115 from rest. */
   PetscCall(SweSolverGetLayerCount(s, &nl));
   cold = (PetscBool)(nl == 2);
   PetscCall(PetscArraycpy(order, sw->deta, n));
