@@ -182,8 +182,10 @@ void SweEventEvaluate(const SweEvent *ev, PetscReal t, PetscReal *deta, PetscRea
 
 /* Called at every output time of a transient run with the state set in the solver. */
 typedef PetscErrorCode (*SweOutputFn)(SweSolver s, PetscInt k, PetscReal t, void *ctx);
-/* March from the current state over the event's time span with TS (default BDF2, fixed step dt;
-   -ts_* options apply), calling out at t0 and every output_every seconds. Collective. */
+/* March from the current state over the event's time span with TS (default BDF2, fixed step dt; two
+   layers: steps of at most dt set by BDF's error estimate, a failed Newton solve retried at a quarter;
+   -ts_* options apply), calling out at t0 and every output_every seconds (two layers: at the BDF
+   interpolant's state there). Collective. */
 PetscErrorCode SweSolverSolveTransient(SweSolver s, const SweEvent *ev, SweOutputFn out, void *ctx);
 /* March in time with constant forcing until the relative change per step falls below tol (or tmax);
    returns steps, time reached and linear solves. For the steady-versus-transient benchmark. */

@@ -32,6 +32,9 @@ static PetscErrorCode KeyNumber(const char *path, int line, const char *key, con
 
 #define EVENT_MAX_TIME  1e9 /* s, about 32 years either side of the clock's zero */
 #define EVENT_MAX_STEPS 1000000
+/* Two layers: most failed Newton solves of a transient run, each retried at a quarter of its step (a bound,
+   so that a run whose steps keep failing stops with an error rather than crawling on). */
+#define TWO_LAYER_MAX_SNES_FAILURES 100
 
 /* Parse the open file into ev; errors name the file and line. */
 static PetscErrorCode Parse(FILE *fp, const char path[], SweEvent *ev)
@@ -234,18 +237,26 @@ static PetscErrorCode IJacobian(TS ts, PetscReal t, Vec U, Vec Udot, PetscReal s
   PetscFunctionReturn(0);
 }
 
+/* Writes a level at every output time the step just taken reached. A step that lands on the output time
+   (the single layer's fixed steps) gives its own state; one that passes it (the two layers' adaptive steps)
+   the BDF interpolant's at that time, so that levels lie on the event's output times for either column. */
 static PetscErrorCode OutputMonitor(TS ts, PetscInt step, PetscReal t, Vec U, void *ctx)
 {
-  TSCtx *c = (TSCtx *)ctx;
+  TSCtx    *c   = (TSCtx *)ctx;
+  PetscReal eps = 1e-6 * c->ev->dt;
 
   PetscFunctionBegin;
-  (void)ts;
   (void)step;
-  if (!c->out || t < c->next - 1e-6 * c->ev->dt) PetscFunctionReturn(0);
-  PetscCall(VecCopy(U, c->s->U));
-  PetscCall(Forcing(c, t));
-  PetscCall(c->out(c->s, c->k++, t, c->ctx));
-  while (c->next <= t + 1e-6 * c->ev->dt) c->next += c->ev->output_every;
+  while (c->out && c->next <= t + eps) {
+    PetscReal tk = c->next;
+    if (PetscAbsReal(t - tk) <= eps) {
+      tk = t;
+      PetscCall(VecCopy(U, c->s->U));
+    } else PetscCall(TSInterpolate(ts, tk, c->s->U));
+    PetscCall(Forcing(c, tk));
+    PetscCall(c->out(c->s, c->k++, tk, c->ctx));
+    c->next += c->ev->output_every;
+  }
   PetscFunctionReturn(0);
 }
 
@@ -289,7 +300,15 @@ static PetscErrorCode CreateTS(SweSolver s, TSCtx *c, PetscReal dt, PetscReal t0
   {
     TSAdapt adapt;
     PetscCall(TSGetAdapt(*ts, &adapt));
-    PetscCall(TSAdaptSetType(adapt, TSADAPTNONE));
+    if (s->nl == 1) PetscCall(TSAdaptSetType(adapt, TSADAPTNONE));
+    else {
+      /* two layers: the step is the event's at most, set by BDF's error estimate below it, and a step whose
+         Newton solve fails is retried at a quarter (README, "Two-layer events"): with the event's fixed
+         600 s step Newton fails within hours on the straight test strait */
+      PetscCall(TSAdaptSetType(adapt, TSADAPTBASIC));
+      PetscCall(TSAdaptSetStepLimits(adapt, PETSC_DEFAULT, dt));
+      PetscCall(TSSetMaxSNESFailures(*ts, TWO_LAYER_MAX_SNES_FAILURES));
+    }
   }
   PetscCall(TSGetSNES(*ts, &snes));
   /* a step from a state near equilibrium starts close to round-off: an absolute tolerance
@@ -306,18 +325,6 @@ static PetscErrorCode CreateTS(SweSolver s, TSCtx *c, PetscReal dt, PetscReal t0
   PetscFunctionReturn(0);
 }
 
-/* Transient runs refuse the two-layer column: its time terms are in (the steady march uses them), but an
-   event's steps collapse (README, "Two-layer events"). */
-PetscErrorCode SweCheckTransientColumn_Private(SweSolver s)
-{
-  PetscFunctionBegin;
-  PetscCheck(s->nl == 1, s->comm, PETSC_ERR_SUP,
-             "transient runs of the two-layer column are not supported yet: on a test strait their time steps collapse to seconds "
-             "within hours of simulated time (README, \"Two-layer events\"); use a single-layer column (not '%s')",
-             s->par.column);
-  PetscFunctionReturn(0);
-}
-
 PetscErrorCode SweSolverSolveTransient(SweSolver s, const SweEvent *ev, SweOutputFn out, void *ctx)
 {
   TS    ts;
@@ -326,7 +333,6 @@ PetscErrorCode SweSolverSolveTransient(SweSolver s, const SweEvent *ev, SweOutpu
 
   PetscFunctionBegin;
   PetscCall(SweSolverSetUp(s));
-  PetscCall(SweCheckTransientColumn_Private(s));
   c.next = ev->t[0];
   s->nlu = 0;
   PetscCall(CreateTS(s, &c, ev->dt, ev->t[0], ev->t[ev->n - 1], &ts));
@@ -356,7 +362,6 @@ PetscErrorCode SweSolverMarchToSteady(SweSolver s, PetscReal dt, PetscReal tmax,
 
   PetscFunctionBegin;
   PetscCall(SweSolverSetUp(s));
-  PetscCall(SweCheckTransientColumn_Private(s));
   s->nlu = 0;
   PetscCall(VecDuplicate(s->U, &c.prev));
   PetscCall(CreateTS(s, &c, dt, 0, tmax, &ts));

@@ -90,8 +90,6 @@ void SweElementTwoLayer_Private(SweSolver s, PetscInt t, const PetscScalar *X, c
 void SweEdgeFluxTwoLayer_Private(SweSolver s, PetscInt t, PetscInt kk, const PetscScalar *X, PetscReal q[2]);
 /* The state at rest: zero velocity and surface, the interface (two layers) at its start-up depth. */
 PetscErrorCode SweRestState_Private(SweSolver s, Vec U);
-/* Refuse a transient run of a column that cannot march yet (the two-layer one), naming why (event.c). */
-PetscErrorCode SweCheckTransientColumn_Private(SweSolver s);
 /* The lower layer's thickness as its continuity carries it, from d = zeta + h (m): M = (d + sqrt(d^2 + h_min^2))/2,
    d where the layer is thick (error h_min^2/(4 d)), falling to 0 (as h_min^2/(4 |d|)) where it vanishes, so that
    a vanished lower layer holds and carries no water; its momentum divides by S(d) >= h_min instead. */

@@ -234,7 +234,6 @@ static PetscErrorCode SolveEvent(SweSweep sw, SweSolver s, SweScenarioWriter w)
   char            name[96];
 
   PetscFunctionBegin;
-  PetscCall(SweCheckTransientColumn_Private(s)); /* before the initial steady state, not after it */
   SweEventEvaluate(ev, ev->t[0], &d0, &w0, &f0);
   PetscCall(SweSolverSetWind(s, w0, f0));
   /* the event starts from the steady state of its initial forcing */

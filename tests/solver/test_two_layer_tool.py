@@ -4,7 +4,8 @@
 
 A sweep of two delta eta: both scenarios carry the lower layer as the format says, each layer's flux is
 the same through every station (a steady state conserves each layer), the upper layer flows south, the interface
-lies between bed and surface, an event with two layers is refused naming why, and the memory check counts
+lies between bed and surface; an event with two layers writes its levels at the output times, starting from the
+steady state and nearing the next one; and the memory check counts
 two layers' unknowns. Run: test_two_layer_tool.py SWE_SOLVE
 """
 import os
@@ -20,6 +21,9 @@ import straight_strait as ss  # noqa: E402
 h5py, np = bt.h5py_numpy()
 
 LOWER = ["u_lower", "v_lower", "u_lower_edge", "v_lower_edge", "interface"]
+# How near the event's upper flux comes to the steady state's 3 h after its ramp ends (measured 2.4 % above it: the
+# exchange adjusts over about a day; 2.3 % at 6 h on the same strait)
+EVENT_APPROACH = 0.05
 
 with tempfile.TemporaryDirectory() as tmp:
     strait = ss.build(os.path.join(tmp, "straight"))
@@ -28,6 +32,7 @@ with tempfile.TemporaryDirectory() as tmp:
                timeout=600)
     bt.expect(r.returncode == 0, f"two-layer sweep: {bt.status(r)}")
     bt.expect("two layers: densities" in r.stdout and "Jarosz" in r.stdout, f"the run names its two-layer parameters:\n{r.stdout[-800:]}")
+    steady = {}
     if r.returncode == 0:
         with h5py.File(out, "r") as f:
             names = sorted(f["scenarios"])
@@ -40,6 +45,7 @@ with tempfile.TemporaryDirectory() as tmp:
                 if missing:
                     continue
                 up, lo = g["station_flux_m3s"][:], g["station_flux_lower_m3s"][:]
+                steady[name] = up
                 st = [bt.text(s) for s in g["station_flux_lower_m3s"].attrs["station_names"]]
                 bt.expect(st == ss.STATION_NAMES, f"{name}: lower-layer flux stations {st}")
                 bt.expect(up.min() > 1000, f"{name}: the upper layer flows south through every station: {up}")
@@ -53,15 +59,35 @@ with tempfile.TemporaryDirectory() as tmp:
                 bt.expect(g.attrs["rho_lower_kg_m3"] == 1028.0, f"{name}: rho_lower_kg_m3 {g.attrs['rho_lower_kg_m3']}")
 
 
-    # an event with two layers is refused, naming why, before any solve
+    # an event with two layers: delta eta from 0.1 to 0.35 m in an hour, then held; levels every 30 min
     ev = os.path.join(tmp, "ramp.txt")
     with open(ev, "w") as fp:
-        fp.write("name ramp\ntime_step_s 600\noutput_every_s 1800\n0 0.1 0 0\n3600 0.35 0 0\n")
-    r = bt.run([solve, "--geometry", strait, "--resolution", "200", "--column", "two-layer", "--event", ev, "--out", os.path.join(tmp, "ev.h5")],
-               timeout=120)
-    bt.expect(r.returncode != 0 and "time steps collapse" in r.stderr + r.stdout and "initial steady state" not in r.stdout,
-              f"two-layer event: refused before its initial steady state: {bt.status(r, 400)}")
-    bt.expect(not os.path.exists(os.path.join(tmp, "ev.h5")), "the refused event wrote no scenario file")
+        fp.write("name ramp\ntime_step_s 600\noutput_every_s 1800\n0 0.1 0 0\n3600 0.35 0 0\n14400 0.35 0 0\n")
+    evout = os.path.join(tmp, "ev.h5")
+    r = bt.run([solve, "--geometry", strait, "--resolution", "200", "--column", "two-layer", "--event", ev, "--out", evout], timeout=900)
+    bt.expect(r.returncode == 0, f"two-layer event: {bt.status(r, 400)}")
+    if r.returncode == 0 and steady:
+        with h5py.File(evout, "r") as f:
+            g = f["scenarios"]["event_ramp"]
+            levels = sorted(k for k in g if re.fullmatch(r"t\d{6}", k))
+            times = [float(g[k].attrs["time_s"]) for k in levels]
+            bt.expect(times == [1800.0 * k for k in range(9)], f"two-layer event: levels at the output times (adaptive steps): {times}")
+            depth = f["mesh"]["depth"][:]
+            for k in levels:
+                lv = g[k]
+                missing = [d for d in LOWER + ["station_flux_lower_m3s"] if d not in lv]
+                bt.expect(not missing, f"event level {k}: lower-layer datasets missing {missing}")
+                if missing:
+                    continue
+                zeta = lv["interface"][:]
+                bt.expect(np.all(zeta >= -depth - 1e-12) and np.all(zeta <= lv["eta"][:] + 1e-12),
+                          f"event level {k}: interface outside [bed, surface]: {zeta.min():.3f} .. {zeta.max():.3f}")
+            first, last = g[levels[0]]["station_flux_m3s"][:], g[levels[-1]]["station_flux_m3s"][:]
+            d0 = np.abs(first - steady["deta_+0.100"]).max() / steady["deta_+0.100"].max()
+            bt.expect(d0 < 1e-6, f"two-layer event: starts from the steady state at 0.1 m (flux off by {d0:.1e}): {first}")
+            d1 = np.abs(last - steady["deta_+0.350"]).max() / steady["deta_+0.350"].max()
+            bt.expect(d1 < EVENT_APPROACH, f"two-layer event: 3 h after the ramp the upper flux is within {EVENT_APPROACH:.0%} of the "
+                      f"steady state at 0.35 m (off by {d1:.2%}): {last.round(0)} against {steady['deta_+0.350'].round(0)}")
 
     # the memory check counts two layers: the refusal at 5 m names twice the single layer's unknowns
     counts = []
