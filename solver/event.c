@@ -243,11 +243,11 @@ static PetscErrorCode IJacobian(TS ts, PetscReal t, Vec U, Vec Udot, PetscReal s
 static PetscErrorCode OutputMonitor(TS ts, PetscInt step, PetscReal t, Vec U, void *ctx)
 {
   TSCtx    *c   = (TSCtx *)ctx;
-  PetscReal eps = 1e-6 * c->ev->dt;
+  PetscReal eps = c->ev ? 1e-6 * c->ev->dt : 0;
 
   PetscFunctionBegin;
   (void)step;
-  while (c->out && c->next <= t + eps) {
+  while (c->out && c->ev && c->next <= t + eps) {
     PetscReal tk = c->next;
     if (PetscAbsReal(t - tk) <= eps) {
       tk = t;
