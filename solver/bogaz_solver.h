@@ -147,6 +147,8 @@ PetscErrorCode SweSolverComputeBoundaryFlux(SweSolver s, PetscInt tag, PetscReal
    Through a two-layer open end the flux is the residual's (an inflowing layer with the basin's thickness,
    the exit control's), so that in a steady state each layer's in- and outflow and line fluxes agree. */
 PetscErrorCode SweSolverComputeLineFluxLayer(SweSolver s, PetscInt layer, PetscInt n, const PetscReal xy[], PetscReal *flux);
+/* Every layer's line flux at once (flux[0] upper, flux[1] lower with two layers), from one indicator of the line. */
+PetscErrorCode SweSolverComputeLineFluxes(SweSolver s, PetscInt n, const PetscReal xy[], PetscReal flux[]);
 PetscErrorCode SweSolverComputeBoundaryFluxLayer(SweSolver s, PetscInt layer, PetscInt tag, PetscReal *flux);
 
 /* Diagnostics of the current state for output: north-going marker at the nodes (1 where the velocity

@@ -139,13 +139,12 @@ static PetscErrorCode CheckLayer(SweSolver s, PetscInt layer)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode SweSolverComputeLineFluxLayer(SweSolver s, PetscInt layer, PetscInt n, const PetscReal xy[], PetscReal *flux)
+PetscErrorCode SweSolverComputeLineFluxes(SweSolver s, PetscInt n, const PetscReal xy[], PetscReal flux[])
 {
-  PetscReal         *chi, Q = 0;
+  PetscReal         *chi, Q[2] = {0, 0};
   const PetscScalar *x;
 
   PetscFunctionBegin;
-  PetscCall(CheckLayer(s, layer));
   PetscCall(PetscMalloc1(s->nv, &chi));
   PetscCall(SweLineIndicator_Private(s, n, xy, chi));
   PetscCall(Refresh(s, &x));
@@ -158,15 +157,27 @@ PetscErrorCode SweSolverComputeLineFluxLayer(SweSolver s, PetscInt layer, PetscI
     /* grad chi = sum chi_k grad lambda_k */
     gc[0] = (chi[v[0]] * (y1 - y2) + chi[v[1]] * (y2 - y0) + chi[v[2]] * (y0 - y1)) / (2 * A);
     gc[1] = (chi[v[0]] * (x2 - x1) + chi[v[1]] * (x0 - x2) + chi[v[2]] * (x1 - x0)) / (2 * A);
-    for (PetscInt q = 0; q < BOGAZ_TRI_QUAD_NPOINTS; q++) {
-      PetscReal u[2], H;
-      PointState(s, x, t, BogazTriQuadPoints[q], layer, u, &H);
-      Q += BogazTriQuadWeights[q] * A * H * (gc[0] * u[0] + gc[1] * u[1]);
-    }
+    for (PetscInt q = 0; q < BOGAZ_TRI_QUAD_NPOINTS; q++)
+      for (PetscInt L = 0; L < s->nl; L++) {
+        PetscReal u[2], H;
+        PointState(s, x, t, BogazTriQuadPoints[q], L, u, &H);
+        Q[L] += BogazTriQuadWeights[q] * A * H * (gc[0] * u[0] + gc[1] * u[1]);
+      }
   }
   PetscCall(VecRestoreArrayRead(s->Uall, &x));
   PetscCall(PetscFree(chi));
-  *flux = Q;
+  for (PetscInt L = 0; L < s->nl; L++) flux[L] = Q[L];
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweSolverComputeLineFluxLayer(SweSolver s, PetscInt layer, PetscInt n, const PetscReal xy[], PetscReal *flux)
+{
+  PetscReal q[2];
+
+  PetscFunctionBegin;
+  PetscCall(CheckLayer(s, layer));
+  PetscCall(SweSolverComputeLineFluxes(s, n, xy, q));
+  *flux = q[layer];
   PetscFunctionReturn(0);
 }
 

@@ -160,9 +160,13 @@ static PetscErrorCode Capture(SweScenarioWriter w, SweSolver s, Level *l)
     if (!l->lower) PetscCall(PetscMalloc1(3 * nv + 2 * ne + w->nst, &l->lower));
     g = l->lower;
     PetscCall(SweSolverGetLowerFields(s, g, g + nv, g + 2 * nv, g + 3 * nv, g + 3 * nv + ne));
-    for (PetscInt k = 0; k < w->nst; k++) PetscCall(SweSolverComputeLineFluxLayer(s, 1, w->sn[k], w->sxy[k], &g[3 * nv + 2 * ne + k]));
   } else PetscCall(PetscFree(l->lower));
-  for (PetscInt k = 0; k < w->nst; k++) PetscCall(SweSolverComputeLineFlux(s, w->sn[k], w->sxy[k], &f[4 * nv + 2 * ne + k]));
+  for (PetscInt k = 0; k < w->nst; k++) { /* each station's layers from one indicator of its line */
+    PetscReal q[2];
+    PetscCall(SweSolverComputeLineFluxes(s, w->sn[k], w->sxy[k], q));
+    f[4 * nv + 2 * ne + k] = q[0];
+    if (nl == 2) l->lower[3 * nv + 2 * ne + k] = q[1];
+  }
   {
     PetscReal *peak = f + 4 * nv + 2 * ne + w->nst, *mean = peak + w->nreg, *share = mean + w->nreg;
     PetscCall(SweSolverComputeDiagnostics(s, w->ncl, w->cl, 1e-3, f + 3 * nv, peak, mean, share));
