@@ -3,6 +3,7 @@
    interrupt safety (temporary files removed on SIGINT/SIGTERM/SIGHUP), the memory check and the clock. */
 #include "support_impl.h"
 
+#include <dlfcn.h>
 #include <errno.h>
 #include <getopt.h>
 #include <math.h>
@@ -242,6 +243,24 @@ static PetscErrorCode ToolErrorHandler(MPI_Comm comm, int line, const char *fun,
   return n;
 }
 
+/* One BLAS thread per process, unless the user sets OPENBLAS_NUM_THREADS (or OMP_NUM_THREADS). OpenBLAS
+   otherwise starts a thread per core, and they wait for work by spinning (sched_yield): on these 2-core
+   machines the two-layer strait at 80 m took 65.5 s with two threads (31 s of it in the kernel) and
+   51.8 s with one, and two tools run side by side (or MPI ranks) fight over the cores. Looked up at run
+   time, so that another BLAS (Debian's alternatives) needs nothing. */
+static void OneBlasThread(void)
+{
+  void *self;
+  void (*set_threads)(int);
+
+  if (getenv("OPENBLAS_NUM_THREADS") || getenv("OMP_NUM_THREADS")) return;
+  self = dlopen(NULL, RTLD_LAZY);
+  if (!self) return;
+  *(void **)&set_threads = dlsym(self, "openblas_set_num_threads");
+  if (set_threads) set_threads(1);
+  dlclose(self);
+}
+
 PetscErrorCode BogazToolInitialize(const char tool[])
 {
   PetscBool tb = PETSC_FALSE;
@@ -254,6 +273,7 @@ PetscErrorCode BogazToolInitialize(const char tool[])
      carries the stack's reason (BogazH5Reason) instead */
   if (!tb) PetscCheck(H5Eset_auto2(H5E_DEFAULT, NULL, NULL) >= 0, PETSC_COMM_SELF, PETSC_ERR_LIB, "cannot silence HDF5's error printing");
   PetscCall(InstallSignalHandlers());
+  OneBlasThread();
   PetscFunctionReturn(0);
 }
 
