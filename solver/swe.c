@@ -301,16 +301,17 @@ static PetscErrorCode CheckParams(SweSolver s)
     CHECKNONNEG(p->interface_depth_north, "interface depth at the open-north end");
     CHECKNONNEG(p->interface_depth_south, "interface depth at the open-south end");
     CHECKNONNEG(p->shear_cf, "interfacial drag beyond the hyperbolicity limit");
-    PetscCheck((p->rho_basin_north == 0 || (p->rho_basin_north >= p->rho && p->rho_basin_north <= p->rho_lower)) &&
-                 (p->rho_basin_south == 0 || (p->rho_basin_south >= p->rho && p->rho_basin_south <= p->rho_lower)),
-               s->comm, PETSC_ERR_ARG_OUTOFRANGE,
-               "the basins' upper waters, %g kg/m^3 (open-north) and %g kg/m^3 (open-south), must lie between the layers' densities %g and %g "
-               "(or be 0: the upper layer's)",
-               (double)p->rho_basin_north, (double)p->rho_basin_south, (double)p->rho, (double)p->rho_lower);
-    CHECKNONNEG(p->vanished_rate, "vanished lower layer's velocity rate");
-    CHECKPOS(p->vanished_diffusivity, "vanished lower layer's interface diffusivity");
     PetscCheck(PetscIsNormalReal(p->rho_lower) && p->rho_lower >= p->rho, s->comm, PETSC_ERR_ARG_OUTOFRANGE,
                "lower-layer density %g kg/m^3 must be finite and at least the upper layer's %g kg/m^3", (double)p->rho_lower, (double)p->rho);
+#define CHECKBASIN(v, end, opt)                                                                                                                  \
+  PetscCheck((v) == 0 || ((v) >= p->rho && (v) <= p->rho_lower), s->comm, PETSC_ERR_ARG_OUTOFRANGE,                                              \
+             "the %s basin's upper water (%s), %g kg/m^3, must lie between the layers' densities %g and %g kg/m^3 (or be 0: the upper layer's)", \
+             end, opt, (double)(v), (double)p->rho, (double)p->rho_lower)
+    CHECKBASIN(p->rho_basin_north, "open-north", "-swe_rho_basin_north");
+    CHECKBASIN(p->rho_basin_south, "open-south", "-swe_rho_basin_south");
+#undef CHECKBASIN
+    CHECKNONNEG(p->vanished_rate, "vanished lower layer's velocity rate");
+    CHECKPOS(p->vanished_diffusivity, "vanished lower layer's interface diffusivity");
     PetscCheck(p->rho_lower > p->rho || p->interface_drag > 0 || p->interface_cf > 0, s->comm, PETSC_ERR_ARG_OUTOFRANGE,
                "two layers of equal density %g kg/m^3 without interfacial drag leave the interface undetermined", (double)p->rho);
   }
