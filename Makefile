@@ -66,9 +66,9 @@ EVENT_ENTRY := 0 21600 32400 43200
 # the event's risk by Latin hypercube sampling, with intervals: the default bins turned one
 # node's grounding into a rate (README, the orkoz event)
 EVENT_RISK  := --method lhs --samples 2000
-# the sweep (empty: swe-solve's default list, the Bosphorus's), the state of the mean-current figures
-# and risk map, and the low (reversed or weakest) state of the second current figure
-DEMO_SWEEP :=
+# the state of the mean-current figures and risk map, and the low (reversed or weakest) state of the
+# second current figure (the sweep itself is swe-solve's default: the strait's own, strait.json's
+# delta_eta_sweep_m, else the Bosphorus's list)
 DEMO_MEAN  := 0.35
 DEMO_LOW   := -0.20
 -include $(GEOM)/demo.mk
@@ -79,7 +79,7 @@ demo: build
 	@mkdir -p $(OUT)
 	./$(BUILD)/mesh/swe-mesh --geometry $(GEOM) --out $(OUT)/$(STRAIT)-mesh.h5
 	$(PYTHON) examples/plot_mesh.py $(OUT)/$(STRAIT)-mesh.h5 --out $(OUT)/$(STRAIT)-mesh.png
-	./$(BUILD)/solver/swe-solve --geometry $(GEOM) --mesh $(OUT)/$(STRAIT)-mesh.h5 $(DEMO_SWEEP) --out $(OUT)/$(STRAIT)-scenarios.h5
+	./$(BUILD)/solver/swe-solve --geometry $(GEOM) --mesh $(OUT)/$(STRAIT)-mesh.h5 --out $(OUT)/$(STRAIT)-scenarios.h5
 	for d in $(DEMO_DETA); do \
 	  ./$(BUILD)/risk/traffic-risk --geometry $(GEOM) --scenario $(OUT)/$(STRAIT)-scenarios.h5 --delta-eta $$d --out $(OUT)/risk_$$(printf '%+.2f' $$d).h5 || exit 1; \
 	done

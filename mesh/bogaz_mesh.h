@@ -112,6 +112,9 @@ PetscErrorCode BogazGeometryGetLatitude(BogazGeometry geom, PetscReal *latitude_
    strait.json's `mesh_resolution_m`, else BOGAZ_MESH_DEFAULT_RESOLUTION. The tools use it when no
    --resolution is given, so that a wide strait gets a practical mesh by default. */
 PetscErrorCode BogazGeometryGetDefaultResolution(BogazGeometry geom, PetscReal *resolution_m);
+/* The strait's default sweep of delta eta (m): strait.json's `delta_eta_sweep_m` (each within
+   +-BOGAZ_DELTA_ETA_LIMIT), n = 0 when it gives none. swe-solve sweeps it when no --delta-eta is given. */
+PetscErrorCode BogazGeometryGetDefaultSweep(BogazGeometry geom, PetscInt *n, const PetscReal **delta_eta);
 /* One-line description of the depth model ("analytic depth model ..."). */
 PetscErrorCode BogazGeometryGetBathymetryLabel(BogazGeometry geom, const char **label);
 

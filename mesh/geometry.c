@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Strait geometry: GeoJSON reader (cJSON), projection (PROJ), centreline chainage, widths, depth model. */
 #include "mesh_impl.h"
+#include "bogaz_support.h"
 
 #include <cjson/cJSON.h>
 #include <math.h>
@@ -20,6 +21,8 @@ struct _p_BogazGeometry {
   char           end_name[2][128]; /* strait.json's `north` and `south`: what lies beyond the open ends */
   PetscReal      latitude;         /* deg: strait.json's `latitude_deg`, else the centreline's middle */
   PetscReal      resolution;       /* m: strait.json's `mesh_resolution_m`, else BOGAZ_MESH_DEFAULT_RESOLUTION */
+  PetscInt       nsweep;           /* strait.json's `delta_eta_sweep_m`: the strait's default sweep (0 values: none given) */
+  PetscReal     *sweep;
   PJ_CONTEXT    *pjctx;
   PJ            *pj; /* lon/lat -> projected, normalised to (lon, lat) axis order */
   BogazPolygon  *water;
@@ -678,6 +681,22 @@ static PetscErrorCode ReadStrait(BogazGeometry G)
                "strait.json: 'mesh_resolution_m' must be a number in [5, 1000] (the default element size in the narrowest section, m)");
     G->resolution = t->valuedouble;
   }
+  t = cJSON_GetObjectItemCaseSensitive(root, "delta_eta_sweep_m");
+  if (t) {
+    const cJSON *v;
+    PetscInt     k = 0;
+    PetscCheck(cJSON_IsArray(t) && cJSON_GetArraySize(t) > 0, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+               "strait.json: 'delta_eta_sweep_m' must be a non-empty array of numbers (the strait's default sweep of delta eta, m)");
+    G->nsweep = cJSON_GetArraySize(t);
+    PetscCall(PetscMalloc1(G->nsweep, &G->sweep));
+    cJSON_ArrayForEach(v, t)
+    {
+      PetscCheck(cJSON_IsNumber(v) && PetscAbsReal(v->valuedouble) <= BOGAZ_DELTA_ETA_LIMIT, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+                 "strait.json: 'delta_eta_sweep_m' entry %" PetscInt_FMT " must be a number in [-%.1f, %.1f] m", k, (double)BOGAZ_DELTA_ETA_LIMIT,
+                 (double)BOGAZ_DELTA_ETA_LIMIT);
+      G->sweep[k++] = v->valuedouble;
+    }
+  }
   cJSON_Delete(root);
   {
     PJ *P = proj_create_crs_to_crs(G->pjctx, "EPSG:4326", G->crs, NULL);
@@ -898,6 +917,7 @@ PetscErrorCode BogazGeometryDestroy(BogazGeometry *geom)
   PetscCall(PetscFree(G->width));
   PetscCall(PetscFree(G->thalweg));
   PetscCall(PetscFree(G->grid_z));
+  PetscCall(PetscFree(G->sweep));
   if (G->pj) proj_destroy(G->pj);
   if (G->pjctx) proj_context_destroy(G->pjctx);
   PetscCall(PetscFree(*geom));
@@ -981,6 +1001,14 @@ PetscErrorCode BogazGeometryGetLatitude(BogazGeometry G, PetscReal *latitude_deg
 {
   PetscFunctionBegin;
   *latitude_deg = G->latitude;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode BogazGeometryGetDefaultSweep(BogazGeometry G, PetscInt *n, const PetscReal **delta_eta)
+{
+  PetscFunctionBegin;
+  *n         = G->nsweep;
+  *delta_eta = G->sweep;
   PetscFunctionReturn(0);
 }
 

@@ -164,7 +164,7 @@ static PetscErrorCode Run(int argc, char **argv)
     switch (c) {
     case 's': PetscCall(PetscStrncpy(scenario, optarg, sizeof(scenario))); break;
     case 'd':
-      PetscCall(BogazParseReal("--delta-eta", optarg, -2, 2, &deta));
+      PetscCall(BogazParseReal("--delta-eta", optarg, -BOGAZ_DELTA_ETA_LIMIT, BOGAZ_DELTA_ETA_LIMIT, &deta));
       deta_set = PETSC_TRUE;
       break;
     case 'N':

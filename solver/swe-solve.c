@@ -46,8 +46,9 @@ static PetscErrorCode Usage(FILE *fp)
           "open-south end: the Black Sea end minus the Marmara end of the Bosphorus), or a transient event,\n"
           "written to one HDF5 scenario file (+ XDMF). The level held fixed is the open-south end's\n"
           "(-swe_level_datum mean: the mean of the two ends); Coriolis is taken at the strait's latitude.\n\n"
-          "  --delta-eta LIST   delta eta values, m, comma-separated, |value| <= 2\n"
-          "                     (default %s)\n"
+          "  --delta-eta LIST   delta eta values, m, comma-separated, |value| <= 2 (default:\n"
+          "                     strait.json's delta_eta_sweep_m, else\n"
+          "                     %s)\n"
           "  --wind S@D         wind speed S m/s blowing from D degrees (clockwise from north), e.g. 12@200\n"
           "  --viscosity NU     eddy viscosity, m^2/s (default %g)\n"
           "  --friction LAW[:C] quadratic[:c_f], manning[:n], linear[:r m/s], none (default %s:%g)\n"
@@ -208,7 +209,7 @@ static PetscErrorCode SetUpMeshError(SweConvergence conv, PetscReal h, const cha
 typedef struct {
   char      geometry[PETSC_MAX_PATH_LEN], out[PETSC_MAX_PATH_LEN], meshfile[PETSC_MAX_PATH_LEN], eventfile[PETSC_MAX_PATH_LEN];
   PetscReal res;
-  PetscBool help;
+  PetscBool help, deta_given; /* deta_given: --delta-eta was given (else the strait's own sweep, if it has one) */
 } Args;
 
 /* The tool's options: each solver and sweep option goes to its object's setter (the defaults are the
@@ -228,9 +229,10 @@ static PetscErrorCode ParseArgs(int argc, char **argv, SweSolver s, SweSweep swe
     case 'd': {
       PetscReal deta[SWE_SWEEP_MAX_DELTA_ETA];
       PetscInt  ndeta = SWE_SWEEP_MAX_DELTA_ETA;
-      PetscCall(BogazParseRealList("--delta-eta", optarg, -2, 2, &ndeta, deta));
+      PetscCall(BogazParseRealList("--delta-eta", optarg, -BOGAZ_DELTA_ETA_LIMIT, BOGAZ_DELTA_ETA_LIMIT, &ndeta, deta));
       PetscCheck(ndeta > 0, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "--delta-eta needs at least one value");
       PetscCall(SweSweepSetDeltaEta(sweep, ndeta, deta));
+      args->deta_given = PETSC_TRUE;
     } break;
     case 'w': {
       char      buf[128], *at;
@@ -362,6 +364,12 @@ static PetscErrorCode Run(int argc, char **argv)
   if (eventfile[0]) PetscCall(SweEventLoad(PETSC_COMM_WORLD, eventfile, &ev));
   PetscCall(BogazGeometryLoad(PETSC_COMM_WORLD, geometry, &geom));
   if (res < 0) PetscCall(BogazGeometryGetDefaultResolution(geom, &res));
+  if (!args.deta_given) {
+    PetscInt         n;
+    const PetscReal *deta;
+    PetscCall(BogazGeometryGetDefaultSweep(geom, &n, &deta));
+    if (n) PetscCall(SweSweepSetDeltaEta(sweep, n, deta));
+  }
   {
     /* Coriolis at the strait's latitude; -swe_coriolis_f and -swe_latitude act after it */
     PetscReal lat;

@@ -601,6 +601,10 @@ def main(argv=None):
     check("strait.json mean_surface_flow is north or south", flow in ("north", "south"), str(flow))
     lat = strait.get("latitude_deg")
     check("strait.json latitude_deg absent or in [-90, 90]", lat is None or (isinstance(lat, (int, float)) and abs(lat) <= 90))
+    sweep = strait.get("delta_eta_sweep_m")
+    check("strait.json delta_eta_sweep_m absent or a non-empty list of numbers within +-2 m (swe-solve's default sweep)",
+          sweep is None or (isinstance(sweep, list) and sweep and all(isinstance(v, (int, float)) and abs(v) <= 2 for v in sweep)),
+          str(sweep))
     for name in expect.get("record_files", []):
         check(f"{name} present", os.path.exists(os.path.join(d, name)))
     if os.path.exists(os.path.join(d, "delta-eta-climatology.json")):

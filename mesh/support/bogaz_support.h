@@ -22,6 +22,8 @@ extern "C" {
 /* m/s^2: standard gravity (3rd CGPM, 1901), the one g of the currents and the ships; local gravity at
    41 N is 9.803 m/s^2, within 0.04 % of it */
 #define BOGAZ_STANDARD_GRAVITY 9.80665
+/* m: the largest sea-level difference across a strait the tools accept (--delta-eta, strait.json's sweep) */
+#define BOGAZ_DELTA_ETA_LIMIT 2.0
 /* Earth's rotation rate, rad/s (sidereal day), in the Coriolis parameter f = 2 Omega sin(latitude) */
 #define BOGAZ_EARTH_ROTATION 7.2921e-5
 

@@ -44,6 +44,7 @@ endif
 
 if python3.found()
   test('test_rerun', python3, args : [files('test_rerun.py'), swe_solve], suite : ['solver', 'cli'], timeout : 300)
+  test('test_strait_sweep', python3, args : [files('test_strait_sweep.py'), swe_solve], suite : ['solver', 'cli'], timeout : 300)
 endif
 
 # Scenario files written by swe-solve itself, a coarse sweep and a short event, which the vessel and

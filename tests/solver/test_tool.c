@@ -60,7 +60,7 @@ static PetscErrorCode ScenarioNames(const char *path, char names[][64], int *n)
 static PetscErrorCode Help(void)
 {
   static char      out[1 << 16];
-  char             want[1024] = "(default ";
+  char             want[1024] = "delta_eta_sweep_m, else\n                     "; /* the help names the strait's own list first */
   SweParams        p;
   SweSweep         sw;
   PetscInt         n;
