@@ -168,14 +168,22 @@ static PetscReal Froude2(PetscReal gp, PetscReal qx2, PetscReal qo2, PetscReal D
    of the layer with flux qx at which the composite Froude number of the two layers (the other with
    flux qo, total thickness D) is 1, on the branch that is the single-layer critical depth
    (qx^2/g')^(1/3) when qo = 0 (the exiting layer thin). G^2 falls from infinity at hx = 0 to its
-   least value at hx* = D s/(1 + s), s = (qx^2/qo^2)^(1/4); where that least value exceeds 1 the two
-   layers are supercritical at every interface height and hx* (the least supercritical) is taken. The
+   least value Gm at hx* = D s/(1 + s), s = (qx^2/qo^2)^(1/4); where Gm exceeds 1 the two layers are
+   supercritical at every interface height and hx* (the least supercritical) is the thickness. The
    root is bracketed and bisected in real arithmetic; one Newton step in complex arithmetic then
-   carries the derivatives (the implicit function's, exact at the real root). */
+   carries the derivatives (the implicit function's, exact at the real root).
+   Where Gm nears 1 (both layers near critical: a maximal exchange at the exit) the root's distance
+   d = hx* - hx grows as sqrt(1 - Gm), whose slope is unbounded, and is 0 beyond: Newton then stalls
+   there (an event on the straight test strait, README "Two-layer events"). So d^2, continued past
+   Gm = 1 by its quadratic estimate 2 (1 - Gm) / G''(hx*) (which it meets with a continuous slope), is
+   taken through a smooth maximum with 0 of width (c hx*)^2, c = CRITICAL_SMOOTHING: the thickness is
+   hx* - sqrt(that), the exact root where d >> c hx* and hx* (1 - c/sqrt(2)) at Gm = 1 (a width of hmin
+   instead made a thin exit's thickness negative where hx* < hmin, and the lock exchange's march stalled). */
+#define CRITICAL_SMOOTHING 0.05
 static Cx CriticalThickness(PetscReal gp, PetscReal hmin, Cx qx, Cx qo, Cx D)
 {
   PetscReal qx2 = creal(qx * qx), qo2 = creal(qo * qo), Dr = creal(D), lo, hi, dG;
-  Cx        s, hstar;
+  Cx        s, hstar, ho, Gm, d2;
 
   if (qx2 <= 0) return 0;
   if (qo2 > 0) {
@@ -183,18 +191,31 @@ static Cx CriticalThickness(PetscReal gp, PetscReal hmin, Cx qx, Cx qo, Cx D)
     hstar = D * s / (1 + s);
   } else hstar = D;
   hi = PetscMin(creal(hstar), Dr - 1e-6 * hmin);
-  if (qo2 > 0 && Froude2(gp, qx2, qo2, Dr, creal(hstar), NULL) >= 1) return hstar;
-  lo = 0;
-  for (PetscInt k = 0; k < 100 && hi - lo > 1e-13 * Dr; k++) { /* G^2 - 1 > 0 at lo, <= 0 at hi */
-    PetscReal mid = 0.5 * (lo + hi);
-    if (Froude2(gp, qx2, qo2, Dr, mid, NULL) > 1) lo = mid;
-    else hi = mid;
+  ho = D - hstar;
+  Gm = qo2 > 0 ? (qx * qx / (hstar * hstar * hstar) + qo * qo / (ho * ho * ho)) / gp : 0;
+  if (qo2 > 0 && !PetscIsNormalReal(creal(Gm))) return hstar; /* g' = 0: no critical state, the layers' minimum */
+  if (qo2 > 0 && creal(Gm) >= 1) {
+    Cx G2 = 12 * (qx * qx / cpow(hstar, 5) + qo * qo / cpow(ho, 5)) / gp; /* G''(hx*) */
+    d2    = 2 * (1 - Gm) / G2;
+  } else {
+    lo = 0;
+    for (PetscInt k = 0; k < 100 && hi - lo > 1e-13 * Dr; k++) { /* G^2 - 1 > 0 at lo, <= 0 at hi */
+      PetscReal mid = 0.5 * (lo + hi);
+      if (Froude2(gp, qx2, qo2, Dr, mid, NULL) > 1) lo = mid;
+      else hi = mid;
+    }
+    {
+      PetscReal hr  = 0.5 * (lo + hi);
+      Cx        hor = D - hr, Gc = (qx * qx / (hr * hr * hr) + qo * qo / (hor * hor * hor)) / gp, root;
+      (void)Froude2(gp, qx2, qo2, Dr, hr, &dG); /* its derivative at the root */
+      root = hr - (Gc - 1) / dG;
+      if (qo2 <= 0) return root; /* one layer moving: no minimum to approach */
+      d2 = (hstar - root) * (hstar - root);
+    }
   }
   {
-    PetscReal hr = 0.5 * (lo + hi);
-    Cx        ho = D - hr, Gc = (qx * qx / (hr * hr * hr) + qo * qo / (ho * ho * ho)) / gp;
-    (void)Froude2(gp, qx2, qo2, Dr, hr, &dG); /* its derivative at the root */
-    return hr - (Gc - 1) / dG;
+    Cx e2 = CRITICAL_SMOOTHING * CRITICAL_SMOOTHING * hstar * hstar; /* the width, relative to hx*: a thin exit's root stays near its own */
+    return hstar - csqrt(0.5 * (d2 + csqrt(d2 * d2 + e2 * e2)));
   }
 }
 

@@ -21,9 +21,14 @@ import straight_strait as ss  # noqa: E402
 h5py, np = bt.h5py_numpy()
 
 LOWER = ["u_lower", "v_lower", "u_lower_edge", "v_lower_edge", "interface"]
-# How near the event's upper flux comes to the steady state's 3 h after its ramp ends (measured 2.4 % above it: the
-# exchange adjusts over about a day; 2.3 % at 6 h on the same strait)
+# How near the event's upper flux comes to the steady state's 3 h after its ramp ends (measured 2.3 % above it, 2.4 %
+# before the critical thickness was smoothed: the exchange adjusts over about a day)
 EVENT_APPROACH = 0.05
+# The event runs on to 26 h, past where its Newton solves stalled (25.5 h, at the open-south end where both layers
+# left near critical, before the critical thickness was smoothed there: README "Two-layer events"); then its upper
+# flux is within this of the steady state (measured 0.63 % above it)
+EVENT_END_S = 93600.0
+EVENT_SETTLED = 0.02
 SECTIONS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples", "two_layer_sections.py")
 # the sections' layers fill the column to the surface's level (|eta| <= 0.35 m here), and their flux from 2,000 samples of
 # the linearly interpolated vertex values nears the solver's residual-consistent one (measured 1.6-2.0 % above it on this
@@ -79,10 +84,10 @@ with tempfile.TemporaryDirectory() as tmp:
                 bt.expect(abs(q1 - qf) < SECTION_FLUX * abs(qf), f"{c[0].strip()}: sampled upper flux {q1} against the file's {qf}")
 
 
-    # an event with two layers: delta eta from 0.1 to 0.35 m in an hour, then held; levels every 30 min
+    # an event with two layers: delta eta from 0.1 to 0.35 m in an hour, then held to 26 h; levels every 30 min
     ev = os.path.join(tmp, "ramp.txt")
     with open(ev, "w") as fp:
-        fp.write("name ramp\ntime_step_s 600\noutput_every_s 1800\n0 0.1 0 0\n3600 0.35 0 0\n14400 0.35 0 0\n")
+        fp.write(f"name ramp\ntime_step_s 600\noutput_every_s 1800\n0 0.1 0 0\n3600 0.35 0 0\n{EVENT_END_S:g} 0.35 0 0\n")
     evout = os.path.join(tmp, "ev.h5")
     r = bt.run([solve, "--geometry", strait, "--resolution", "200", "--column", "two-layer", "--event", ev, "--out", evout], timeout=900)
     bt.expect(r.returncode == 0, f"two-layer event: {bt.status(r, 400)}")
@@ -91,7 +96,8 @@ with tempfile.TemporaryDirectory() as tmp:
             g = f["scenarios"]["event_ramp"]
             levels = sorted(k for k in g if re.fullmatch(r"t\d{6}", k))
             times = [float(g[k].attrs["time_s"]) for k in levels]
-            bt.expect(times == [1800.0 * k for k in range(9)], f"two-layer event: levels at the output times (adaptive steps): {times}")
+            bt.expect(times == [1800.0 * k for k in range(int(EVENT_END_S / 1800) + 1)],
+                      f"two-layer event: levels at the output times (adaptive steps): {times}")
             depth = f["mesh"]["depth"][:]
             for k in levels:
                 lv = g[k]
@@ -102,12 +108,16 @@ with tempfile.TemporaryDirectory() as tmp:
                 zeta = lv["interface"][:]
                 bt.expect(np.all(zeta >= -depth - 1e-12) and np.all(zeta <= lv["eta"][:] + 1e-12),
                           f"event level {k}: interface outside [bed, surface]: {zeta.min():.3f} .. {zeta.max():.3f}")
-            first, last = g[levels[0]]["station_flux_m3s"][:], g[levels[-1]]["station_flux_m3s"][:]
+            first, last = g[levels[0]]["station_flux_m3s"][:], g[levels[min(8, len(levels) - 1)]]["station_flux_m3s"][:]
             d0 = np.abs(first - steady["deta_+0.100"]).max() / steady["deta_+0.100"].max()
             bt.expect(d0 < 1e-6, f"two-layer event: starts from the steady state at 0.1 m (flux off by {d0:.1e}): {first}")
             d1 = np.abs(last - steady["deta_+0.350"]).max() / steady["deta_+0.350"].max()
             bt.expect(d1 < EVENT_APPROACH, f"two-layer event: 3 h after the ramp the upper flux is within {EVENT_APPROACH:.0%} of the "
                       f"steady state at 0.35 m (off by {d1:.2%}): {last.round(0)} against {steady['deta_+0.350'].round(0)}")
+            end = g[levels[-1]]["station_flux_m3s"][:]
+            d2 = np.abs(end - steady["deta_+0.350"]).max() / steady["deta_+0.350"].max()
+            bt.expect(d2 < EVENT_SETTLED, f"two-layer event: at {EVENT_END_S / 3600:g} h the upper flux is within {EVENT_SETTLED:.0%} of the "
+                      f"steady state at 0.35 m (off by {d2:.2%}): {end.round(0)}")
 
     # the memory check counts two layers: the refusal at 5 m names twice the single layer's unknowns
     counts = []
