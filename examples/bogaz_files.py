@@ -74,6 +74,8 @@ def read_scenario(tool, path, delta_eta=None, name=None, time=None):
     with open_scenario(tool, path) as f:
         m = f["mesh"]
         mesh = {k: m[k][...] for k in ("nodes", "triangles", "boundary_edges", "boundary_tags")}
+        if "depth" in m:
+            mesh["depth"] = m["depth"][...]
         if "triangle_region" in m:
             mesh["triangle_region"] = m["triangle_region"][...]
             mesh["region_names"] = [text(s) for s in m["triangle_region"].attrs["region_names"]]
@@ -87,6 +89,7 @@ def read_scenario(tool, path, delta_eta=None, name=None, time=None):
         elif name not in groups:
             fail(tool, f"{path} has no scenario '{name}'")
         g = groups[name]
+        base = {}  # a transient level's attributes over its event's (the parameters are the event's)
         layers = scenario_layers(f, g)
         kind = text(g.attrs.get("kind", "steady"))
         if kind == "transient":
@@ -101,11 +104,14 @@ def read_scenario(tool, path, delta_eta=None, name=None, time=None):
             lev = f"t{k:06d}"
             if lev not in g:
                 fail(tool, f"scenario {name} of {path} has no level {lev}")
+            base = {k: g.attrs[k] for k in g.attrs}
             g = g[lev]
         elif time is not None:
             fail(tool, f"scenario {name} of {path} is steady: a time applies to transient events only")
         sc = {k: g[k][...] for k in g if isinstance(g[k], h5py.Dataset)}
-        sc["attrs"] = {k: g.attrs[k] for k in g.attrs}
+        sc["attrs"] = {**base, **{k: g.attrs[k] for k in g.attrs}}
+        if "station_flux_m3s" in g:  # the stations the fluxes are through, as the file names them
+            sc["station_names"] = [text(s) for s in g["station_flux_m3s"].attrs.get("station_names", [])]
         sc["name"] = name
         sc["kind"] = kind
         sc["layers"] = layers  # 2: the lower layer's datasets (u_lower, v_lower, interface ...) are in sc too

@@ -125,11 +125,9 @@ def main():
     for k in ("eta", "interface", "u_lower", "v_lower", "station_flux_m3s", "station_flux_lower_m3s"):
         if k not in sc:
             bf.fail(TOOL, f"scenario {sc['name']} of {a.scenario} has no dataset {k}")
-    with bf.open_scenario(TOOL, a.scenario) as f:
-        depth = f["mesh"]["depth"][...]
-        g = f["scenarios"][sc["name"]]
-        st = g["station_flux_m3s"] if "station_flux_m3s" in g else next(g[k]["station_flux_m3s"] for k in sorted(g) if "station_flux_m3s" in g[k])
-        file_names = [bf.text(s) for s in st.attrs.get("station_names", [])]
+    if "depth" not in mesh:
+        bf.fail(TOOL, f"{a.scenario}: its mesh has no depth")
+    depth, file_names = mesh["depth"], sc.get("station_names", [])
     if "reduced_gravity_ms2" not in sc["attrs"]:
         bf.fail(TOOL, f"scenario {sc['name']} of {a.scenario} has no attribute reduced_gravity_ms2")
     gp = float(sc["attrs"]["reduced_gravity_ms2"])

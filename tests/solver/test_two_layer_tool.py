@@ -118,6 +118,11 @@ with tempfile.TemporaryDirectory() as tmp:
             d2 = np.abs(end - steady["deta_+0.350"]).max() / steady["deta_+0.350"].max()
             bt.expect(d2 < EVENT_SETTLED, f"two-layer event: at {EVENT_END_S / 3600:g} h the upper flux is within {EVENT_SETTLED:.0%} of the "
                       f"steady state at 0.35 m (off by {d2:.2%}): {end.round(0)}")
+        # the sections of an event's level: its two-layer parameters are the event group's
+        r = bt.run([sys.executable, SECTIONS, evout, "--geometry", strait, "--scenario-name", "event_ramp", "--time", "14400"])
+        rows = [ln for ln in r.stdout.splitlines() if ln.startswith("| ") and not ln.startswith("| station")]
+        bt.expect(r.returncode == 0 and "t = 14400 s" in r.stdout and len(rows) == len(ss.STATION_NAMES),
+                  f"two_layer_sections.py on the event at 4 h: {bt.status(r)}")
 
     # the memory check counts two layers: the refusal at 5 m names twice the single layer's unknowns
     counts = []
