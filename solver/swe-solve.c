@@ -46,7 +46,7 @@ static PetscErrorCode Usage(FILE *fp)
           "open-south end: the Black Sea end minus the Marmara end of the Bosphorus), or a transient event,\n"
           "written to one HDF5 scenario file (+ XDMF). The level held fixed is the open-south end's\n"
           "(-swe_level_datum mean: the mean of the two ends); Coriolis is taken at the strait's latitude.\n\n"
-          "  --delta-eta LIST   delta eta values, m, comma-separated, |value| <= 2 (default:\n"
+          "  --delta-eta LIST   delta eta values, m, comma-separated, |value| <= %g (default:\n"
           "                     strait.json's delta_eta_sweep_m, else\n"
           "                     %s)\n"
           "  --wind S@D         wind speed S m/s blowing from D degrees (clockwise from north), e.g. 12@200\n"
@@ -63,8 +63,8 @@ static PetscErrorCode Usage(FILE *fp)
           "  --help             this text\n"
           "PETSc options pass through, e.g. -snes_monitor, -pc_factor_mat_solver_type klu, -log_view,\n"
           "and the solver's -swe_* options (-help lists them).\n",
-          list, (double)p.nu, p.friction, (double)p.cf, p.column, (double)p.upper_thickness, (double)default_resolution, default_geometry,
-          default_out);
+          (double)BOGAZ_DELTA_ETA_LIMIT, list, (double)p.nu, p.friction, (double)p.cf, p.column, (double)p.upper_thickness,
+          (double)default_resolution, default_geometry, default_out);
   PetscFunctionReturn(0);
 }
 
