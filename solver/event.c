@@ -285,7 +285,6 @@ static PetscErrorCode CreateTS(SweSolver s, TSCtx *c, PetscReal dt, PetscReal t0
 {
   SNES snes;
   KSP  ksp;
-  PC   pc;
 
   PetscFunctionBegin;
   PetscCall(TSCreate(s->comm, ts));
@@ -317,10 +316,7 @@ static PetscErrorCode CreateTS(SweSolver s, TSCtx *c, PetscReal dt, PetscReal t0
      forcing, sets the scale. */
   PetscCall(SNESSetTolerances(snes, PetscMax(1e-12, s->atol_steady), 1e-8, 0, 20, PETSC_DEFAULT));
   PetscCall(SNESGetKSP(snes, &ksp));
-  PetscCall(KSPSetType(ksp, KSPPREONLY));
-  PetscCall(KSPGetPC(ksp, &pc));
-  PetscCall(PCSetType(pc, PCLU));
-  PetscCall(PCFactorSetMatSolverType(pc, s->size == 1 ? MATSOLVERUMFPACK : MATSOLVERMUMPS));
+  PetscCall(SweSetUpDirectSolve_Private(ksp));
   PetscCall(TSSetFromOptions(*ts));
   PetscFunctionReturn(0);
 }

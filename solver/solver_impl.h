@@ -90,6 +90,8 @@ void SweElementTwoLayer_Private(SweSolver s, PetscInt t, const PetscScalar *X, c
 void SweEdgeFluxTwoLayer_Private(SweSolver s, PetscInt t, PetscInt kk, const PetscScalar *X, PetscReal q[2]);
 /* The state at rest: zero velocity and surface, the interface (two layers) at its start-up depth. */
 PetscErrorCode SweRestState_Private(SweSolver s, Vec U);
+/* The linear solve of every Newton step, steady and transient: a direct LU (KSPPREONLY, PCLU, MUMPS). */
+PetscErrorCode SweSetUpDirectSolve_Private(KSP ksp);
 /* The lower layer's thickness as its continuity carries it, from d = zeta + h (m): M = (d + sqrt(d^2 + h_min^2))/2,
    d where the layer is thick (error h_min^2/(4 d)), falling to 0 (as h_min^2/(4 |d|)) where it vanishes, so that
    a vanished lower layer holds and carries no water; its momentum divides by S(d) >= h_min instead. */

@@ -744,11 +744,27 @@ static PetscErrorCode SetUpJacobian(SweSolver s)
   PetscFunctionReturn(0);
 }
 
-/* Newton with an analytic Jacobian and a direct solve (UMFPACK serial, MUMPS in parallel). */
+/* The direct solver of every Newton step, on one rank and on many: MUMPS with its own choice of ordering
+   (PORD here: this MUMPS has no METIS). On one rank it replaced UMFPACK: measured on the Bosphorus,
+   Delta eta 0.35 m, one BLAS thread, its factorisations took half the time and its peak memory was
+   0.41 of UMFPACK's (single layer at 20 m: 13.4 s against 27.7 s of factorisation, 1.52 GB against
+   3.64 GB peak; README "Currents"). -pc_factor_mat_solver_type umfpack still selects UMFPACK. */
+PetscErrorCode SweSetUpDirectSolve_Private(KSP ksp)
+{
+  PC pc;
+
+  PetscFunctionBegin;
+  PetscCall(KSPSetType(ksp, KSPPREONLY));
+  PetscCall(KSPGetPC(ksp, &pc));
+  PetscCall(PCSetType(pc, PCLU));
+  PetscCall(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+  PetscFunctionReturn(0);
+}
+
+/* Newton with an analytic Jacobian and a direct solve (SweSetUpDirectSolve_Private). */
 static PetscErrorCode SetUpSNES(SweSolver s)
 {
   KSP ksp;
-  PC  pc;
 
   PetscFunctionBegin;
   PetscCall(SNESCreate(s->comm, &s->snes));
@@ -756,10 +772,7 @@ static PetscErrorCode SetUpSNES(SweSolver s)
   PetscCall(SNESSetFunction(s->snes, s->F, SNESFunction_Swe, s));
   PetscCall(SNESSetJacobian(s->snes, s->J, s->J, SNESJacobian_Swe, s));
   PetscCall(SNESGetKSP(s->snes, &ksp));
-  PetscCall(KSPSetType(ksp, KSPPREONLY));
-  PetscCall(KSPGetPC(ksp, &pc));
-  PetscCall(PCSetType(pc, PCLU));
-  PetscCall(PCFactorSetMatSolverType(pc, s->size == 1 ? MATSOLVERUMFPACK : MATSOLVERMUMPS));
+  PetscCall(SweSetUpDirectSolve_Private(ksp));
   PetscCall(SNESSetTolerances(s->snes, 0, 1e-12, 0, 25, PETSC_DEFAULT));
   PetscCall(SNESSetConvergenceHistory(s->snes, s->hist, NULL, 128, PETSC_TRUE));
   PetscCall(SNESSetFromOptions(s->snes));
@@ -1092,12 +1105,12 @@ PetscErrorCode SweSolverGetPeakSpeed(SweSolver s, PetscReal *peak)
 PetscErrorCode SweSolverEstimateMemory(SweSolver s, PetscReal nv, PetscReal ne, PetscReal nlevels, PetscReal *unknowns, PetscReal *bytes)
 {
   /* P2 velocities on nodes and edges, P1 elevations, per layer. Fits to the measured peak resident memory
-     of swe-solve (one rank), plus 64 MB for PETSc and MPI: the Jacobian, UMFPACK's LU with its fill, the
-     Newton, continuation and pseudo-time vectors.
-     - one layer, 500 ndof^1.2 bytes: 96 MB at 13,185 unknowns, 729 MB at 138,668, 3.74 GB at 545,926;
-     - two layers, 400 ndof^1.2 bytes: 0.20 GB at 34,198 unknowns, 0.34 GB at 76,360, 1.24 GB at 270,052
-       (Bosphorus 150, 80 and 40 m), below the one-layer fit at the same unknowns (larger blocks, a
-       sparser graph per unknown).
+     of swe-solve (one rank, Bosphorus, Delta eta 0.35 m), plus 64 MB for PETSc and MPI: the Jacobian,
+     MUMPS's LU with its fill, the Newton, continuation and pseudo-time vectors.
+     - one layer, 250 ndof^1.2 bytes: 140 MB at 38,180 unknowns, 395 MB at 135,026, 1.56 GB at 545,926
+       (80, 40 and 20 m; UMFPACK's LU took 3.73 GB at 20 m);
+     - two layers, 420 ndof^1.2 bytes: 176 MB at 34,198 unknowns, 359 MB at 76,360, 1.32 GB at 270,052
+       (150, 80 and 40 m, three pseudo-time steps; about UMFPACK's there).
      A transient run keeps every output level (u, v, eta, north_going on the nodes, u, v on the edges;
      with two layers also the lower layer's u, v, zeta on the nodes and u, v on the edges) until the
      event is committed. */
@@ -1106,6 +1119,6 @@ PetscErrorCode SweSolverEstimateMemory(SweSolver s, PetscReal nv, PetscReal ne, 
 
   PetscFunctionBegin;
   if (unknowns) *unknowns = ndof;
-  *bytes = 64e6 + (nl == 1 ? 500 : 400) * PetscPowReal(ndof, 1.2) + nlevels * level * sizeof(PetscReal);
+  *bytes = 64e6 + (nl == 1 ? 250 : 420) * PetscPowReal(ndof, 1.2) + nlevels * level * sizeof(PetscReal);
   PetscFunctionReturn(0);
 }
