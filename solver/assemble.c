@@ -314,8 +314,8 @@ static void Element(SweSolver s, PetscInt t, const PetscScalar *X, const PetscSc
 PetscErrorCode SweAssemble_Private(SweSolver s, Vec X, Vec Xdot, Vec F, Mat J)
 {
   const PetscScalar *x, *xd = NULL;
-  PetscInt           idx[2 * NE];
-  PetscReal          Re[2 * NE], *Je = NULL;
+  PetscInt           idx[2 * NE], sidx[2 * NE], perm[2 * NE];
+  PetscReal          Re[2 * NE], *Je = NULL, *Js = NULL;
 
   PetscFunctionBegin;
   PetscCall(PetscLogEventBegin(J ? s->ev_jac : s->ev_res, 0, 0, 0, 0));
@@ -329,15 +329,23 @@ PetscErrorCode SweAssemble_Private(SweSolver s, Vec X, Vec Xdot, Vec F, Mat J)
   PetscCall(VecGetArrayRead(s->Uall, &x));
   if (F) PetscCall(VecZeroEntries(F));
   if (J) PetscCall(MatZeroEntries(J));
-  if (J) PetscCall(PetscMalloc1(4 * NE * NE, &Je));
+  if (J) PetscCall(PetscMalloc2(4 * NE * NE, &Je, 4 * NE * NE, &Js));
   for (PetscInt t = s->tstart; t < s->tend; t++) {
     PetscInt ne = s->nl * NE;
     if (s->nl == 1) Element(s, t, x, xd, idx, Re, Je);
     else SweElementTwoLayer_Private(s, t, x, xd, idx, Re, Je);
     if (F) PetscCall(VecSetValues(F, ne, idx, Re, ADD_VALUES));
-    if (J) PetscCall(MatSetValues(J, ne, idx, ne, idx, Je, ADD_VALUES));
+    if (J) { /* in ascending column order, where the matrix's row search is fastest */
+      for (PetscInt i = 0; i < ne; i++) perm[i] = i;
+      PetscCall(PetscSortIntWithPermutation(ne, idx, perm));
+      for (PetscInt i = 0; i < ne; i++) {
+        sidx[i] = idx[perm[i]];
+        for (PetscInt j = 0; j < ne; j++) Js[i * ne + j] = Je[perm[i] * ne + perm[j]];
+      }
+      PetscCall(MatSetValues(J, ne, sidx, ne, sidx, Js, ADD_VALUES));
+    }
   }
-  PetscCall(PetscFree(Je));
+  if (J) PetscCall(PetscFree2(Je, Js));
   /* wall constraints u.n = 0 (slip) or u = 0 (sharp corners) of every layer, on the rank owning the row */
   for (PetscInt pl = 0; pl < s->nl * s->np; pl++) {
     PetscInt pn = pl % s->np, L = pl / s->np, ct = s->ctype[pn], r0 = SweDofVelLayer(s, pn, L, 0), r1 = SweDofVelLayer(s, pn, L, 1);
