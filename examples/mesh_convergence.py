@@ -17,16 +17,23 @@ h1 < h2 = r h1 < h3 = r^2 h1 with values f1, f2, f3:
   observed order p = ln(e32 / e21) / ln r;
   Richardson limit f_inf = f1 + (f1 - f2) / (r^p - 1); error model f(h) = f_inf + C h^p, C = (f1 - f_inf) / h1^p;
   GCI_fine = Fs |e21 / f1| / (r^p - 1) with Fs = 1.25, reported where the order is credible
-  (ORDER_RANGE below). An oscillatory quantity, a not-converging one (p < 0: the changes grow with
-  refinement) or one with an order outside that range gets no model:
+  (ORDER_RANGE below). With a fourth level the asymptotic range is checked: the next coarser triplet
+  h2, h3, h4 must be monotone too, with an order within a factor ASYMPTOTIC_FACTOR of p; a quantity
+  whose finest triplet alone gives an order is "not-asymptotic" (Roache: Richardson extrapolation
+  holds only in the asymptotic range), and its limit is not claimed. Since its levels change
+  monotonically, its change from the default to the finest level is a lower bound of its error.
+  An oscillatory quantity, a not-converging one (p < 0: the changes grow with
+  refinement), one with an order outside that range or a not-asymptotic one gets no model:
   its error at the default is bounded by the spread of the three finest levels instead (reported as
   such). A quantity whose three finest levels agree within CONVERGED_REL is converged (p undefined,
   error below that).
 
-Outputs: PREFIX.json (format bogaz-mesh-convergence, version 1: the levels with nodes, unknowns, wall
+Outputs: PREFIX.json (format bogaz-mesh-convergence, version 2, which added the status
+"not-asymptotic": the levels with nodes, unknowns, wall
 time and peak memory; per delta eta and quantity the values, order, limit, C, errors and GCI),
-PREFIX.csv, PREFIX.md (markdown tables) and PREFIX.png (each quantity's |f - f_inf| / |f_inf| against h,
-log axes). --result FILE also writes the JSON there (swe-solve reads it from the geometry folder as
+PREFIX.csv, PREFIX.md (markdown tables) and PREFIX.png (each quantity's change from one level to the
+next finer, relative to its finest value, against h, log axes: a converging quantity's changes fall
+with slope p). --result FILE also writes the JSON there (swe-solve reads it from the geometry folder as
 mesh-convergence.json and writes the error at a scenario's resolution into the scenario file: the
 flux's and peak speed's as attributes, every region's peak and mean speed as region datasets). Each
 regional quantity region_peak_speed[i] / region_mean_speed[i] records in "where" the region's name
@@ -48,12 +55,13 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import bogaz_files as bf  # noqa: E402
 
 TOOL = "mesh_convergence"
-FORMAT, VERSION = "bogaz-mesh-convergence", 1
+FORMAT, VERSION = "bogaz-mesh-convergence", 2
 SAFETY_FACTOR = 1.25          # Roache's Fs for a three-grid study
 ORDER_RANGE = (0.3, 4.0)      # credible observed orders: P2 velocity is at most third order; below 0.3, r^p - 1 < 0.11 multiplies the last change by more than 9
+ASYMPTOTIC_FACTOR = 2.0       # the coarser triplet's order within [p / 2, 2 p] of the finest's: in the asymptotic range
 CONVERGED_REL = 1e-5          # three finest levels within this (relative): converged, no order to observe
 TARGET_REL = 0.02            # the issue's target: every figure within 2 % of its limit
-DEFAULT_RESOLUTIONS = "80,56.57,40,28.28,20,14.14"
+DEFAULT_RESOLUTIONS = "80,56.57,40,28.28,20,14.14,10"
 DEFAULT_DELTA_ETA = "0.35,0.77,-0.20"
 DEFAULT_RESOLUTION = 40.0     # BOGAZ_MESH_DEFAULT_RESOLUTION (mesh/bogaz_mesh.h)
 
@@ -148,6 +156,17 @@ def analyse(hs, fs, r, h_default):
         res["status"] = "not-converging" if p < 0 else "order-not-credible"
         res["rel_error_default"] = abs(fs[idef] - f1) / scale if have_default else None
         return res
+    # the coarser triplet's order, when there is one: whether the levels are in the asymptotic range
+    if len(fs) >= 4:
+        a, b = fs[2] - fs[1], fs[3] - fs[2]
+        res["p_coarser"] = math.log(b / a) / math.log(r) if a * b > 0 else None
+        pc = res["p_coarser"]
+        if pc is None or not (p / ASYMPTOTIC_FACTOR <= pc <= ASYMPTOTIC_FACTOR * p):
+            res["status"] = "not-asymptotic"
+            # monotone levels: the limit lies beyond the finest, so the change to it bounds the error below
+            res["rel_error_lower_bound"] = [abs(f - f1) / scale for f in fs]
+            res["rel_error_default"] = abs(fs[idef] - f1) / scale if have_default else None
+            return res
     res["status"] = "monotone"
     limit = f1 + (f1 - f2) / (r ** p - 1)
     C = (f1 - limit) / h1 ** p
@@ -159,10 +178,6 @@ def analyse(hs, fs, r, h_default):
     res["rel_error_default_model"] = abs(C) * h_default ** p / abs(limit)
     # the resolution at which the model's error is TARGET_REL (an extrapolation below the finest level)
     res["resolution_for_target_m"] = (TARGET_REL * abs(limit) / abs(C)) ** (1 / p) if C != 0 else None
-    # the coarser triplet's order, when there is one: how far the levels are from the asymptotic range
-    if len(fs) >= 4:
-        a, b = fs[2] - fs[1], fs[3] - fs[2]
-        res["p_coarser"] = math.log(b / a) / math.log(r) if a * b > 0 else None
     return res
 
 
@@ -266,27 +281,32 @@ def main():
                 continue
             f = "{:.0f}" if q["units"] == "m3/s" else "{:.4f}"
             err = pct(q["rel_error_default"])
-            if q["status"] != "monotone" and err:
+            if q["status"] == "not-asymptotic" and err:
+                err = "≥ " + err + " (vs finest)"
+            elif q["status"] != "monotone" and err:
                 err += " (vs finest)"
             md.append(f"| {q['name']} | {q['where']} | " + " | ".join(f.format(v) for v in q["values"]) +
                       f" | {q['status']} | {num(q['p'], '{:.2f}')} | {num(q['limit'], f)} | {pct(q['gci_fine'])} | {err} |"
                       f" {num(q['resolution_for_target_m'], '{:.1f}')} |")
     bf.write_text(args.out + ".md", "\n".join(md) + "\n")
 
-    # figure: |f - f_inf| / |f_inf| against h per delta eta, monotone quantities
+    # figure: each quantity's change from a level to the next finer, relative to its finest value
     fig, axes = plt.subplots(1, len(deta), figsize=(5.2 * len(deta), 4.6), squeeze=False)
     for ax, d in zip(axes[0], deta):
         for dd, q in rows:
-            if dd != d or q["status"] != "monotone":
-                continue
-            main_q = q["name"] in ("flux", "peak_speed")
-            ax.loglog(hs, [max(e, 1e-8) for e in q["rel_error"]], "o-" if main_q else ".-", lw=2 if main_q else 0.6,
-                      alpha=1 if main_q else 0.5, label=q["name"] if main_q else None)
-        ax.axhline(0.02, color="r", ls="--", lw=0.8, label="2 %")
+            if dd != d or q["name"] == "peak_speed" or q["name"].startswith("region_peak"):
+                continue  # the peaks: a node's value, oscillating from mesh to mesh
+            main_q = q["name"] == "flux"
+            fs = q["values"]
+            ch = [abs(fs[i + 1] - fs[i]) / max(abs(fs[0]), 1e-300) for i in range(len(fs) - 1)]
+            ax.loglog(hs[1:], [max(c, 1e-8) for c in ch], "o-" if main_q else ".-", lw=2 if main_q else 0.6,
+                      alpha=1 if main_q else 0.5, label="flux" if main_q else None)
+        for slope, ls in ((1, "-."), (2, "--")):
+            ax.loglog(hs[1:], [0.004 * (h / hs[1]) ** slope for h in hs[1:]], color="gray", ls=ls, lw=0.8, label=f"order {slope}")
         ax.axvline(args.default_resolution, color="k", ls=":", lw=0.8, label="default")
-        ax.set_xlabel("resolution h (m)")
-        ax.set_ylabel("|f(h) - f_inf| / |f_inf|")
-        ax.set_title(f"delta eta {d:+.2f} m (thin: regions' peak and mean speed)", fontsize=9)
+        ax.set_xlabel("coarser level's resolution h (m)")
+        ax.set_ylabel("|f(h) - f(h / r)| / |f(finest)|")
+        ax.set_title(f"delta eta {d:+.2f} m (thin: regions' mean speed)", fontsize=9)
         ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(args.out + ".png.tmp", dpi=120, format="png")

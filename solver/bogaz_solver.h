@@ -239,7 +239,7 @@ PetscErrorCode SweScenarioWriterSetConvergence(SweScenarioWriter w, SweConvergen
 /* ------------------------------------------------------------------------------------- */
 #define SWE_CONVERGENCE_FILE           "mesh-convergence.json"
 #define SWE_CONVERGENCE_FORMAT         "bogaz-mesh-convergence"
-#define SWE_CONVERGENCE_FORMAT_VERSION 1
+#define SWE_CONVERGENCE_FORMAT_VERSION 2
 #define SWE_CONVERGENCE_MAX_DELTA_ETA  64
 /* A resolution within this relative distance of the studied range counts as inside it (and the
    model is evaluated at the range's end): provenances print resolutions with one decimal, so a

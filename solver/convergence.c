@@ -105,10 +105,11 @@ static PetscErrorCode ReadModel(const char path[], const char where[], const cJS
     m->have = PETSC_TRUE;
   } else {
     PetscCheck(!strcmp(status->valuestring, "oscillatory") || !strcmp(status->valuestring, "order-not-credible") ||
-                 !strcmp(status->valuestring, "not-converging") || !strcmp(status->valuestring, "converged"),
+                 !strcmp(status->valuestring, "not-converging") || !strcmp(status->valuestring, "not-asymptotic") ||
+                 !strcmp(status->valuestring, "converged"),
                PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
-               "%s: member %sstatus '%s' is none of monotone, oscillatory, order-not-credible, not-converging, converged", path, where,
-               status->valuestring);
+               "%s: member %sstatus '%s' is none of monotone, oscillatory, order-not-credible, not-converging, not-asymptotic, converged", path,
+               where, status->valuestring);
     /* a converged quantity has no model but no error either: zero at every studied resolution */
     if (!strcmp(status->valuestring, "converged")) {
       m->have  = PETSC_TRUE;
@@ -234,8 +235,9 @@ static PetscErrorCode Parse(const char path[], const cJSON *root, SweConvergence
   PetscCheck(!strcmp(m->valuestring, SWE_CONVERGENCE_FORMAT), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: member format is '%s', not '%s'", path,
              m->valuestring, SWE_CONVERGENCE_FORMAT);
   PetscCall(GetNumber(path, "", root, "format_version", &version));
-  PetscCheck(version == SWE_CONVERGENCE_FORMAT_VERSION, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
-             "%s: member format_version is %g; this build reads version %d", path, (double)version, SWE_CONVERGENCE_FORMAT_VERSION);
+  /* version 2 added the status not-asymptotic; a version 1 file is read as it is */
+  PetscCheck(version == 1 || version == SWE_CONVERGENCE_FORMAT_VERSION, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+             "%s: member format_version is %g; this build reads versions 1 to %d", path, (double)version, SWE_CONVERGENCE_FORMAT_VERSION);
   PetscCall(GetMember(path, "", root, "levels", PETSC_TRUE, &levels));
   PetscCheck(cJSON_GetArraySize(levels) >= 3, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
              "%s: member levels has %d entries; a study needs at least 3", path, cJSON_GetArraySize(levels));

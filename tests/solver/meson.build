@@ -39,6 +39,9 @@ if python3.found()
 endif
 
 if python3.found()
+  # the study's analysis on sequences of known order, limit or kind
+  test('test_convergence_analysis', python3, args : [files('test_convergence_analysis.py'), join_paths(meson.project_source_root(), 'examples')],
+       suite : ['solver', 'unit'], timeout : 60)
   test('test_two_layer_tool', python3, args : [files('test_two_layer_tool.py'), swe_solve], suite : ['solver', 'cli'], timeout : 600)
 endif
 

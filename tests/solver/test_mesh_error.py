@@ -28,7 +28,7 @@ RES = 150.0  # m: coarse, so that each run takes seconds
 # a study of two delta eta on levels 100-200 m: flux models of orders 2 and 1.5, a peak speed that
 # oscillates at +0.35 m (no model: nothing written) and converges at order 1 at +0.77 m
 STUDY = {
-    "format": "bogaz-mesh-convergence", "format_version": 1,
+    "format": "bogaz-mesh-convergence", "format_version": 2,
     "levels": [{"resolution_m": 200.0}, {"resolution_m": 141.42}, {"resolution_m": 100.0}],
     "delta_eta": [
         {"delta_eta_m": 0.35, "quantities": [
@@ -46,7 +46,8 @@ REGION_SETS = ("region_peak_speed_rel_error_estimate", "region_mean_speed_rel_er
 def regional(names):
     """STUDY with regional quantities for the regions names: at +0.35 m the peak speed of region r
     monotone (r % 3 == 0), oscillatory (1) or converged (2), the mean speed monotone; at +0.77 m the
-    peak speed monotone, the mean speed of region 0 not converging and the others monotone."""
+    peak speed monotone, the mean speed of region 0 not converging, of region 2 not in the asymptotic
+    range (no model either) and the others monotone."""
     s = copy.deepcopy(STUDY)
     for r, name in enumerate(names):
         p1 = 0.6 + 0.15 * r
@@ -57,8 +58,8 @@ def regional(names):
         if r % 3 == 0:
             q35[0].update(limit=1.0 + 0.1 * r, C=(-1) ** r * 2e-3 * (r + 1) / 150.0 ** p1, p=p1)
         q77 = [{"name": f"region_peak_speed[{r}]", "where": name, "status": "monotone", "limit": 2.0 - 0.1 * r, "C": -1e-4 * (r + 2), "p": 1.2},
-               {"name": f"region_mean_speed[{r}]", "where": name, "status": "not-converging" if r == 0 else "monotone",
-                "limit": None if r == 0 else 0.9, "C": None if r == 0 else 2e-5, "p": None if r == 0 else 1.7}]
+               {"name": f"region_mean_speed[{r}]", "where": name, "status": {0: "not-converging", 2: "not-asymptotic"}.get(r, "monotone"),
+                "limit": None if r in (0, 2) else 0.9, "C": None if r in (0, 2) else 2e-5, "p": {0: None, 2: 0.6}.get(r, 1.7)}]
         # interleaved with the scalar quantities' entries, peak and mean apart: the reader finds them by name
         s["delta_eta"][0]["quantities"] = q35[1:] + s["delta_eta"][0]["quantities"] + q35[:1]
         s["delta_eta"][1]["quantities"] += q77
@@ -190,6 +191,17 @@ with tempfile.TemporaryDirectory() as tmp:
     b = scenarios(out)["deta_+0.770"]
     bt.expect(close(b.get("flux_rel_error_estimate", -1), flux_err(1, RES)), "the regional study keeps the scalar estimates")
 
+    # a version 1 study (before the status not-asymptotic) is read as it is
+    v1 = copy.deepcopy(STUDY)
+    v1["format_version"] = 1
+    with open(study, "w") as fp:
+        json.dump(v1, fp)
+    out = os.path.join(tmp, "v1.h5")
+    r = bt.run_ok([solve, "--geometry", geo, "--resolution", f"{RES:g}", "--delta-eta", "0.35", "--out", out], "swe-solve with a version 1 study")
+    a = scenarios(out)["deta_+0.350"]
+    bt.expect(close(a.get("flux_rel_error_estimate", -1), flux_err(0, RES)),
+              f"a version 1 study: the same flux error {a.get('flux_rel_error_estimate')}")
+
     # a transient event carries no estimate at all
     ev = os.path.join(tmp, "short.txt")
     with open(ev, "w") as fp:
@@ -229,7 +241,7 @@ with tempfile.TemporaryDirectory() as tmp:
     bad(lambda s: s["delta_eta"][0]["quantities"][1].__setitem__("status", "fine"), "member delta_eta[0].quantities[1].status 'fine'")
     bad(lambda s: s["delta_eta"][1]["quantities"].pop(1), "member delta_eta[1].quantities has no quantity named 'peak_speed'")
     bad(lambda s: s["levels"][2].__setitem__("resolution_m", -5), "member levels[2].resolution_m = -5")
-    bad(lambda s: s.__setitem__("format_version", 2), "member format_version is 2")
+    bad(lambda s: s.__setitem__("format_version", 3), "member format_version is 3")
     bad(lambda s: s.pop("delta_eta"), "member delta_eta is missing")
 
     # bad regional quantities
