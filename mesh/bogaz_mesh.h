@@ -137,6 +137,17 @@ typedef struct {
 
 /* Defaults: 20.7 deg, no size bound, no smoothing. */
 PetscErrorCode BogazMeshParamsDefault(BogazMeshParams *p);
+/* The walls of a polygon as a smooth curve sampled at the local element size: every wall edge is
+   replaced by the cubic Hermite arc through its end vertices whose tangents there are the sum of
+   the vertices' two edges (the bisector where they are equally long), in ceil(length / size(midpoint)) pieces of equal parameter. The curve keeps a
+   kink at corners (where a wall meets an open edge, or the boundary turns by more than corner_deg);
+   open edges are kept. As the size falls, the sampled wall converges to a C1 curve through the
+   given vertices, so no vertex of the mesh's boundary keeps a finite turn (a polygon's vertices do,
+   and slip-wall flow past a convex one is singular). The result is not validated. Not collective. */
+PetscErrorCode BogazPolygonCurveWalls(const BogazPolygon *in, BogazSizeFn size, void *ctx, PetscReal corner_deg, BogazPolygon **out);
+/* The turn (deg) above which a strait's wall keeps its corner: the solver's, too, which gives such a
+   vertex no flow at all instead of a mean wall normal (60 degrees). */
+#define BOGAZ_MESH_CORNER_DEG 60.0
 /* What the tools mesh a strait with unless told otherwise: 40 m elements in the narrowest
    cross-section (BogazMeshCreateFromGeometry's resolution), and meshes above 5 million nodes
    refused. */

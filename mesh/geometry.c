@@ -1144,6 +1144,7 @@ PetscErrorCode BogazMeshCreateFromGeometry(MPI_Comm comm, BogazGeometry geom, Pe
   BogazStraitSize     ss;
   char               *prov;
   size_t              len;
+  PetscBool           curved = PETSC_TRUE;
 
   PetscFunctionBegin;
   *mesh = NULL;
@@ -1158,12 +1159,24 @@ PetscErrorCode BogazMeshCreateFromGeometry(MPI_Comm comm, BogazGeometry geom, Pe
   PetscCall(BogazStraitSizeSetUp(geom, resolution, max_size, &ss));
   params.size_fn  = BogazStraitSizeFn;
   params.size_ctx = &ss;
-  PetscCall(BogazMeshCreateFromPolygon(comm, water, &params, mesh));
+  /* the walls as a smooth curve sampled at the element size (BogazPolygonCurveWalls), unless
+     -bogaz_mesh_curved_walls 0 keeps the water polygon's straight edges */
+  PetscCall(PetscOptionsGetBool(NULL, NULL, "-bogaz_mesh_curved_walls", &curved, NULL));
+  if (curved) {
+    BogazPolygon  *cw;
+    PetscErrorCode ierr;
+    PetscCall(BogazPolygonCurveWalls(water, BogazStraitSizeFn, &ss, BOGAZ_MESH_CORNER_DEG, &cw));
+    ierr = BogazPolygonValidate(cw);
+    if (!ierr) ierr = BogazMeshCreateFromPolygon(comm, cw, &params, mesh);
+    PetscCall(BogazPolygonDestroy(&cw));
+    PetscCall(ierr);
+  } else PetscCall(BogazMeshCreateFromPolygon(comm, water, &params, mesh));
   PetscCall(BogazMeshSetDepthFromGeometry(*mesh, geom));
   PetscCall(BogazMeshSetRegionsFromGeometry(*mesh, geom));
   len = strlen(provenance ? provenance : "") + strlen(geom->depth_label) + 16;
-  PetscCall(PetscMalloc1(len, &prov));
-  PetscCall(PetscSNPrintf(prov, len, "%s; depth: %s", provenance ? provenance : "", geom->depth_label));
+  PetscCall(PetscMalloc1(len + 16, &prov));
+  PetscCall(
+    PetscSNPrintf(prov, len + 16, "%s%s; depth: %s", provenance ? provenance : "", curved ? ", curved walls" : ", polygon walls", geom->depth_label));
   PetscCall(BogazMeshSetInfo(*mesh, geom->crs, prov));
   PetscCall(PetscFree(prov));
   PetscFunctionReturn(0);

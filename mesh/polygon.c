@@ -253,3 +253,87 @@ PetscErrorCode BogazPolygonValidate(BogazPolygon *p)
   }
   PetscFunctionReturn(0);
 }
+
+/* ---------------------------------------------------------------- curved walls */
+
+/* Unit tangent of ring vertex i (neighbours a before, b after): the sum of its two edges, or, at a
+   corner, the direction of the edge on side (0: the edge a -> i, 1: i -> b). */
+static void VertexTangent(const PetscReal *xy, PetscInt a, PetscInt i, PetscInt b, PetscBool corner, int side, PetscReal t[2])
+{
+  PetscReal d0[2] = {xy[2 * i] - xy[2 * a], xy[2 * i + 1] - xy[2 * a + 1]}, d1[2] = {xy[2 * b] - xy[2 * i], xy[2 * b + 1] - xy[2 * i + 1]};
+  PetscReal l0 = PetscSqrtReal(d0[0] * d0[0] + d0[1] * d0[1]), l1 = PetscSqrtReal(d1[0] * d1[0] + d1[1] * d1[1]), l;
+
+  if (corner) {
+    t[0] = side ? d1[0] / l1 : d0[0] / l0;
+    t[1] = side ? d1[1] / l1 : d0[1] / l0;
+    return;
+  }
+  /* the edges' directions weighted by their lengths (on a uniformly sampled curve the bisector): where
+     a long, nearly straight edge of a thinned coast meets short ones that turn, the tangent follows the
+     long edge, and the curve turns along the short ones, not by bulging off the long one */
+  t[0] = d0[0] + d1[0];
+  t[1] = d0[1] + d1[1];
+  l    = PetscSqrtReal(t[0] * t[0] + t[1] * t[1]);
+  t[0] /= l;
+  t[1] /= l;
+}
+
+PetscErrorCode BogazPolygonCurveWalls(const BogazPolygon *in, BogazSizeFn size, void *ctx, PetscReal corner_deg, BogazPolygon **out)
+{
+  PetscInt  *nsub, *rsize, n = in->ring_start[in->nring], k = 0;
+  PetscBool *corner;
+  PetscReal  cmin = PetscCosReal(corner_deg * PETSC_PI / 180);
+
+  PetscFunctionBegin;
+  *out = NULL;
+  PetscCheck(size, PETSC_COMM_SELF, PETSC_ERR_ARG_NULL, "curved walls need a size function");
+  PetscCheck(corner_deg > 0 && corner_deg < 180, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "corner angle %g deg is outside (0, 180)",
+             (double)corner_deg);
+  PetscCall(PetscMalloc3(n, &nsub, n, &corner, in->nring, &rsize));
+  /* a vertex is a corner (the curve keeps its kink there) where a wall meets another tag or the
+     boundary turns by more than corner_deg */
+  for (PetscInt r = 0; r < in->nring; r++) {
+    PetscInt s = in->ring_start[r], e = in->ring_start[r + 1], m = e - s;
+    for (PetscInt i = s; i < e; i++) {
+      PetscInt  a = s + (i - s + m - 1) % m, b = s + (i - s + 1) % m;
+      PetscReal d0[2] = {in->xy[2 * i] - in->xy[2 * a], in->xy[2 * i + 1] - in->xy[2 * a + 1]},
+                d1[2] = {in->xy[2 * b] - in->xy[2 * i], in->xy[2 * b + 1] - in->xy[2 * i + 1]};
+      PetscReal c     = (d0[0] * d1[0] + d0[1] * d1[1]) / PetscSqrtReal((d0[0] * d0[0] + d0[1] * d0[1]) * (d1[0] * d1[0] + d1[1] * d1[1]));
+      corner[i]       = (PetscBool)(in->tag[a] != BOGAZ_BC_WALL || in->tag[i] != BOGAZ_BC_WALL || c < cmin);
+    }
+    rsize[r] = 0;
+    for (PetscInt i = s; i < e; i++) {
+      PetscInt  b      = s + (i - s + 1) % m;
+      PetscReal mid[2] = {0.5 * (in->xy[2 * i] + in->xy[2 * b]), 0.5 * (in->xy[2 * i + 1] + in->xy[2 * b + 1])};
+      PetscReal L      = PetscSqrtReal(PetscSqr(in->xy[2 * b] - in->xy[2 * i]) + PetscSqr(in->xy[2 * b + 1] - in->xy[2 * i + 1])),
+                h      = size(mid[0], mid[1], ctx);
+      if (!(h > 0 && PetscIsNormalReal(h))) {
+        PetscCall(PetscFree3(nsub, corner, rsize));
+        SETERRQ(PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "the size function gives %g m at (%.1f, %.1f)", (double)h, (double)mid[0], (double)mid[1]);
+      }
+      nsub[i] = in->tag[i] == BOGAZ_BC_WALL ? (PetscInt)PetscCeilReal(L / h - 1e-9) : 1;
+      if (nsub[i] < 1) nsub[i] = 1;
+      rsize[r] += nsub[i];
+    }
+  }
+  PetscCall(BogazPolygonCreate(in->nring, rsize, out));
+  /* each wall edge i -> b: the cubic Hermite arc with the vertices' unit tangents scaled by its
+     length, sampled at nsub equal parameter steps; the arc passes through the ring's vertices */
+  for (PetscInt r = 0; r < in->nring; r++) {
+    PetscInt s = in->ring_start[r], e = in->ring_start[r + 1], m = e - s;
+    for (PetscInt i = s; i < e; i++) {
+      PetscInt  a = s + (i - s + m - 1) % m, b = s + (i - s + 1) % m, c = s + (i - s + 2) % m;
+      PetscReal L = PetscSqrtReal(PetscSqr(in->xy[2 * b] - in->xy[2 * i]) + PetscSqr(in->xy[2 * b + 1] - in->xy[2 * i + 1])), t0[2], t1[2];
+      VertexTangent(in->xy, a, i, b, corner[i], 1, t0);
+      VertexTangent(in->xy, i, b, c, corner[b], 0, t1);
+      for (PetscInt j = 0; j < nsub[i]; j++, k++) {
+        PetscReal u = (PetscReal)j / nsub[i], h00 = (1 + 2 * u) * (1 - u) * (1 - u), h10 = u * (1 - u) * (1 - u), h01 = u * u * (3 - 2 * u),
+                  h11 = u * u * (u - 1);
+        for (int d = 0; d < 2; d++) (*out)->xy[2 * k + d] = h00 * in->xy[2 * i + d] + h10 * L * t0[d] + h01 * in->xy[2 * b + d] + h11 * L * t1[d];
+        (*out)->tag[k] = in->tag[i];
+      }
+    }
+  }
+  PetscCall(PetscFree3(nsub, corner, rsize));
+  PetscFunctionReturn(0);
+}

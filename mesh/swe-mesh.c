@@ -39,7 +39,8 @@ static void Usage(FILE *fp)
           "                     an .xdmf is written beside it)\n"
           "  --check FILE       read and validate a mesh (or scenario) file and print its summary\n"
           "  --help             this text\n"
-          "PETSc options (single dash) pass through, e.g. -info, -log_view.\n",
+          "PETSc options (single dash) pass through, e.g. -info, -log_view; -bogaz_mesh_curved_walls 0 meshes the water\n"
+          "polygon's straight walls instead of the default curve through its vertices.\n",
           BOGAZ_DATADIR, BOGAZ_MESH_DEFAULT_RESOLUTION, (double)p.min_angle_deg, p.lloyd_iterations, BOGAZ_MESH_DEFAULT_MAX_NODES);
 }
 

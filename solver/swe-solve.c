@@ -62,7 +62,8 @@ static PetscErrorCode Usage(FILE *fp)
           "  --out FILE         scenario file (default %s)\n"
           "  --help             this text\n"
           "PETSc options pass through, e.g. -snes_monitor, -pc_factor_mat_solver_type klu, -log_view,\n"
-          "and the solver's -swe_* options (-help lists them).\n",
+          "the solver's -swe_* options (-help lists them), and -bogaz_mesh_curved_walls 0 (mesh the water polygon's\n"
+          "straight walls, not the default curve through its vertices).\n",
           (double)BOGAZ_DELTA_ETA_LIMIT, list, (double)p.nu, p.friction, (double)p.cf, p.column, (double)p.upper_thickness,
           (double)default_resolution, default_geometry, default_out);
   PetscFunctionReturn(0);
@@ -139,8 +140,8 @@ static PetscErrorCode CheckResolution(SweSolver s, BogazGeometry geom, PetscReal
 }
 
 /* The resolution of a mesh read from a file, as the mesh-convergence study knows it: the one its
-   provenance records when swe-solve or swe-mesh made it the way the study's meshes are made (max size
-   4 x resolution, the default minimum angle, no Lloyd smoothing); 0, with why, otherwise. */
+   provenance records when swe-solve or swe-mesh made it the way the study's meshes are made (curved
+   walls, max size 4 x resolution, the default minimum angle, no Lloyd smoothing); 0, with why, otherwise. */
 static PetscErrorCode MeshFileResolution(BogazMesh mesh, PetscReal *h, char why[], size_t len)
 {
   const char     *prov, *r;
@@ -153,7 +154,9 @@ static PetscErrorCode MeshFileResolution(BogazMesh mesh, PetscReal *h, char why[
   PetscCall(BogazMeshGetInfo(mesh, NULL, &prov));
   PetscCall(BogazMeshParamsDefault(&def));
   r = prov ? strstr(prov, ", resolution ") : NULL;
-  if (prov && !strncmp(prov, "swe-solve: geometry ", 20) && r && sscanf(r, ", resolution %lf m", &res) == 1 && res > 0) {
+  if (prov && (!strncmp(prov, "swe-solve: geometry ", 20) || !strncmp(prov, "swe-mesh: geometry ", 19)) && !strstr(prov, ", curved walls;")) {
+    PetscCall(PetscSNPrintf(why, len, "it was meshed with the water polygon's straight walls, not as the study's meshes (curved walls)"));
+  } else if (prov && !strncmp(prov, "swe-solve: geometry ", 20) && r && sscanf(r, ", resolution %lf m", &res) == 1 && res > 0) {
     *h = res;
   } else if (prov && !strncmp(prov, "swe-mesh: geometry ", 19) && r &&
              sscanf(r, ", resolution %lf m, max size %lf m, min angle %lf deg, Lloyd %d", &res, &maxsize, &angle, &lloyd) == 4) {

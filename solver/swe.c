@@ -604,7 +604,8 @@ static PetscErrorCode SetUpEndFractions(SweSolver s)
 }
 
 /* Wall constraints: edge midpoints take the edge normal; vertices the mean of their wall-edge normals,
-   or no flow at all where two wall edges turn by more than 60 degrees (or more than two meet). */
+   or no flow at all where two wall edges turn by more than BOGAZ_MESH_CORNER_DEG (60 degrees; or more than two meet):
+   the corners a strait mesh's curved walls keep. */
 static PetscErrorCode SetUpWallConstraints(SweSolver s)
 {
   PetscInt  *vcount;
@@ -642,7 +643,7 @@ static PetscErrorCode SetUpWallConstraints(SweSolver s)
       s->ctype[i]       = SWE_SLIP;
       s->nrm[2 * i]     = vn[4 * i];
       s->nrm[2 * i + 1] = vn[4 * i + 1];
-    } else if (vcount[i] == 2 && vn[4 * i] * vn[4 * i + 2] + vn[4 * i + 1] * vn[4 * i + 3] > 0.5) {
+    } else if (vcount[i] == 2 && vn[4 * i] * vn[4 * i + 2] + vn[4 * i + 1] * vn[4 * i + 3] > PetscCosReal(BOGAZ_MESH_CORNER_DEG * PETSC_PI / 180)) {
       PetscReal nx = vn[4 * i] + vn[4 * i + 2], ny = vn[4 * i + 1] + vn[4 * i + 3], l = PetscSqrtReal(nx * nx + ny * ny);
       s->ctype[i]       = SWE_SLIP;
       s->nrm[2 * i]     = nx / l;

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Tests of the mesh module: `meson test --suite mesh`.
 test_inc = include_directories('..')
-foreach t : ['test_bridge', 'test_io', 'test_locate', 'test_bosphorus', 'test_support']
+foreach t : ['test_bridge', 'test_io', 'test_locate', 'test_bosphorus', 'test_support', 'test_curve']
   exe = executable(t, t + '.c', dependencies : bogaz_mesh_dep, include_directories : test_inc)
   test(t, exe, suite : ['mesh', 'unit'], workdir : meson.current_build_dir(), timeout : 120)
 endforeach
@@ -16,6 +16,9 @@ if python3.found()
   test('swe_mesh_cli', python3,
     args : [files('test_swe_mesh_cli.py'), swe_mesh, meson.project_source_root() / 'data'],
     suite : ['mesh', 'cli'], timeout : 300)
+  # the mesh's curved walls stay within half a source cell of GSHHG's coast
+  test('curved_coast', python3, args : [files('test_curved_coast.py'), swe_mesh, meson.project_source_root() / 'data' / 'bosphorus'],
+       suite : ['mesh', 'cli'], timeout : 300)
   test('swe_mesh_write_error', python3,
     args : [files('test_swe_mesh_write_error.py'), swe_mesh],
     suite : ['mesh', 'cli'], timeout : 300)

@@ -15,6 +15,21 @@ static PetscBool Inside(const BogazPolygon *p, PetscReal x, PetscReal y)
   return in;
 }
 
+/* Distance from p to the nearest edge of polygon q. */
+static PetscReal PolygonDistance(const BogazPolygon *q, const PetscReal p[2])
+{
+  PetscReal d = PETSC_MAX_REAL;
+  for (PetscInt r = 0; r < q->nring; r++)
+    for (PetscInt i = q->ring_start[r]; i < q->ring_start[r + 1]; i++) {
+      PetscInt  j  = (i + 1 < q->ring_start[r + 1]) ? i + 1 : q->ring_start[r];
+      PetscReal ex = q->xy[2 * j] - q->xy[2 * i], ey = q->xy[2 * j + 1] - q->xy[2 * i + 1];
+      PetscReal t = ((p[0] - q->xy[2 * i]) * ex + (p[1] - q->xy[2 * i + 1]) * ey) / (ex * ex + ey * ey);
+      t           = PetscMin(1, PetscMax(0, t));
+      d           = PetscMin(d, PetscSqrtReal(PetscSqr(p[0] - q->xy[2 * i] - t * ex) + PetscSqr(p[1] - q->xy[2 * i + 1] - t * ey)));
+    }
+  return d;
+}
+
 /* Parameters t in (0,1) along a-b where the segment crosses the polygon's edges; tags of those edges. */
 static PetscInt Crossings(const BogazPolygon *p, const PetscReal a[2], const PetscReal b[2], PetscReal t[], PetscInt tag[], PetscInt cap)
 {
@@ -43,6 +58,7 @@ static PetscErrorCode Run(void)
 {
   BogazGeometry       geom;
   const BogazPolygon *water;
+  BogazPolygon       *curved;
   BogazMesh           mesh;
   BogazStraitSize     ss;
   BogazMeshQuality    q;
@@ -58,6 +74,18 @@ static PetscErrorCode Run(void)
   PetscCall(BogazGeometryGetWater(geom, &water));
   PetscCall(BogazMeshCreateFromGeometry(PETSC_COMM_WORLD, geom, 40, 160, PETSC_DEFAULT, 0, PETSC_DEFAULT, "test_bosphorus", &mesh));
   PetscCall(BogazStraitSizeSetUp(geom, 40, 160, &ss)); /* its narrowest width */
+  /* the mesh's walls: the water polygon's as a curve sampled at the element size */
+  PetscCall(BogazPolygonCurveWalls(water, BogazStraitSizeFn, &ss, BOGAZ_MESH_CORNER_DEG, &curved));
+  {
+    PetscReal dev = 0;
+    for (PetscInt i = 0; i < curved->ring_start[curved->nring]; i++) dev = PetscMax(dev, PolygonDistance(water, &curved->xy[2 * i]));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD,
+                          "curved walls: %" PetscInt_FMT " vertices (the polygon's %" PetscInt_FMT "), at most %.2f m from the polygon\n",
+                          curved->ring_start[curved->nring], water->ring_start[water->nring], (double)dev));
+    /* how far that is from GSHHG, the source: tests/mesh/test_curved_coast.py */
+    EXPECT(dev > 0 && curved->ring_start[curved->nring] > water->ring_start[water->nring], "the walls are curved (%.2f m from the polygon)",
+           (double)dev);
+  }
   PetscCall(BogazMeshGetQuality(mesh, &q));
   PetscCall(BogazMeshGetSizes(mesh, &nv, &nt, &nb));
   PetscCall(BogazMeshGetTriangles(mesh, &tri));
@@ -83,20 +111,21 @@ static PetscErrorCode Run(void)
       cx += xy[2 * tri[3 * t + k]] / 3;
       cy += xy[2 * tri[3 * t + k] + 1] / 3;
     }
-    if (!Inside(water, cx, cy)) outside++;
+    if (!Inside(curved, cx, cy)) outside++;
   }
-  EXPECT(outside == 0, "%" PetscInt_FMT " triangles have their centroid outside the water polygon", outside);
+  EXPECT(outside == 0, "%" PetscInt_FMT " triangles have their centroid outside the curved walls' polygon", outside);
 
-  /* every boundary edge tagged; tagged lengths equal the polygon's open edges */
+  /* every boundary edge tagged; tagged lengths equal the curved walls' polygon's */
   for (PetscInt e = 0; e < nb; e++) {
     PetscReal l = PetscSqrtReal(PetscSqr(xy[2 * be[2 * e]] - xy[2 * be[2 * e + 1]]) + PetscSqr(xy[2 * be[2 * e] + 1] - xy[2 * be[2 * e + 1] + 1]));
     EXPECT(bt[e] >= 1 && bt[e] <= 3, "boundary edge %" PetscInt_FMT " untagged", e);
     if (bt[e] >= 1 && bt[e] <= 3) len_tag[bt[e]] += l;
   }
-  for (PetscInt r = 0; r < water->nring; r++)
-    for (PetscInt i = water->ring_start[r]; i < water->ring_start[r + 1]; i++) {
-      PetscInt j = (i + 1 < water->ring_start[r + 1]) ? i + 1 : water->ring_start[r];
-      poly_tag[water->tag[i]] += PetscSqrtReal(PetscSqr(water->xy[2 * i] - water->xy[2 * j]) + PetscSqr(water->xy[2 * i + 1] - water->xy[2 * j + 1]));
+  for (PetscInt r = 0; r < curved->nring; r++)
+    for (PetscInt i = curved->ring_start[r]; i < curved->ring_start[r + 1]; i++) {
+      PetscInt j = (i + 1 < curved->ring_start[r + 1]) ? i + 1 : curved->ring_start[r];
+      poly_tag[curved->tag[i]] +=
+        PetscSqrtReal(PetscSqr(curved->xy[2 * i] - curved->xy[2 * j]) + PetscSqr(curved->xy[2 * i + 1] - curved->xy[2 * j + 1]));
     }
   for (int k = 1; k <= 3; k++)
     EXPECT(PetscAbsReal(len_tag[k] - poly_tag[k]) < 1e-6 * poly_tag[k] && poly_tag[k] > 0, "%s boundary: mesh %.3f m, polygon %.3f m",
@@ -152,6 +181,7 @@ static PetscErrorCode Run(void)
     EXPECT(dmin > 0, "non-positive depth %.2f m", (double)dmin);
   }
   PetscCall(BogazLocatorDestroy(&loc));
+  PetscCall(BogazPolygonDestroy(&curved));
   PetscCall(BogazMeshDestroy(&mesh));
   PetscCall(BogazGeometryDestroy(&geom));
   PetscFunctionReturn(0);
