@@ -371,15 +371,19 @@ typedef enum {
 /* The discretisation error of a scenario's figures at its mesh's resolution, from a mesh-convergence
    study (the solver's SweConvergence): attributes flux_rel_error_estimate,
    peak_speed_rel_error_estimate (NaN: that one not written), mesh_error_study, mesh_error_resolution_m,
-   mesh_error_basis, and on steady scenarios the region datasets region_peak_speed_rel_error_estimate,
-   region_mean_speed_rel_error_estimate (solver/FORMAT.md, "Mesh error"). */
+   mesh_error_basis, flux_rel_error_lower_bound, peak_speed_rel_error_lower_bound, and on steady
+   scenarios the region datasets region_peak_speed_rel_error_estimate, region_mean_speed_rel_error_estimate,
+   region_peak_speed_rel_error_lower_bound, region_mean_speed_rel_error_lower_bound (solver/FORMAT.md,
+   "Mesh error"). */
 typedef struct {
-  const char      *study;                                 /* the study file */
-  PetscReal        resolution;                            /* m: the mesh resolution the errors apply to */
-  PetscReal        flux, peak_speed;                      /* relative errors (1); NaN: not written */
-  const char      *basis;                                 /* how delta eta was matched to the study */
-  PetscInt         nregion;                               /* the mesh's region count when the region errors below are given */
-  const PetscReal *region_peak_speed, *region_mean_speed; /* relative errors per region (NaN: no model); NULL: not written */
+  const char      *study;                                                         /* the study file */
+  PetscReal        resolution;                                                    /* m: the mesh resolution the errors apply to */
+  PetscReal        flux, peak_speed;                                              /* relative errors (1); NaN: not written */
+  const char      *basis;                                                         /* how delta eta was matched to the study */
+  PetscInt         nregion;                                                       /* the mesh's region count when the region errors below are given */
+  const PetscReal *region_peak_speed, *region_mean_speed;                         /* relative errors per region (NaN: no model); NULL: not written */
+  PetscReal        flux_lower_bound, peak_speed_lower_bound;                      /* lower bounds of the relative errors; NaN: not written */
+  const PetscReal *region_peak_speed_lower_bound, *region_mean_speed_lower_bound; /* per region (NaN: none); NULL: not written */
 } BogazScenarioMeshError;
 
 /* The two-layer column's parameters (attributes rho_lower_kg_m3, interface_drag_coefficient,

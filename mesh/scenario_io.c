@@ -215,6 +215,9 @@ static PetscErrorCode WriteRun(hid_t g, const BogazScenarioRun *r)
     PetscCall(BogazH5WriteAttrString(g, "mesh_error_basis", e->basis));
     if (e->flux == e->flux) PetscCall(BogazH5WriteAttrReal(g, "flux_rel_error_estimate", e->flux));
     if (e->peak_speed == e->peak_speed) PetscCall(BogazH5WriteAttrReal(g, "peak_speed_rel_error_estimate", e->peak_speed));
+    if (e->flux_lower_bound == e->flux_lower_bound) PetscCall(BogazH5WriteAttrReal(g, "flux_rel_error_lower_bound", e->flux_lower_bound));
+    if (e->peak_speed_lower_bound == e->peak_speed_lower_bound)
+      PetscCall(BogazH5WriteAttrReal(g, "peak_speed_rel_error_lower_bound", e->peak_speed_lower_bound));
   }
   PetscFunctionReturn(0);
 }
@@ -223,15 +226,16 @@ static PetscErrorCode WriteRun(hid_t g, const BogazScenarioRun *r)
    relative error of each region's figure in the table named by attribute error_of. */
 static PetscErrorCode WriteMeshErrorRegions(BogazMesh mesh, hid_t g, const BogazScenarioMeshError *e)
 {
-  static const char *const name[2] = {"region_peak_speed_rel_error_estimate", "region_mean_speed_rel_error_estimate"};
-  const BogazScenarioTable of[2]   = {BOGAZ_SCENARIO_REGION_PEAK, BOGAZ_SCENARIO_REGION_MEAN};
-  const PetscReal         *v[2]    = {e->region_peak_speed, e->region_mean_speed};
+  static const char *const name[4] = {"region_peak_speed_rel_error_estimate", "region_mean_speed_rel_error_estimate",
+                                      "region_peak_speed_rel_error_lower_bound", "region_mean_speed_rel_error_lower_bound"};
+  const BogazScenarioTable of[4]   = {BOGAZ_SCENARIO_REGION_PEAK, BOGAZ_SCENARIO_REGION_MEAN, BOGAZ_SCENARIO_REGION_PEAK, BOGAZ_SCENARIO_REGION_MEAN};
+  const PetscReal         *v[4]    = {e->region_peak_speed, e->region_mean_speed, e->region_peak_speed_lower_bound, e->region_mean_speed_lower_bound};
   const char *const       *rnames;
   PetscInt                 nreg;
 
   PetscFunctionBegin;
   PetscCall(BogazMeshGetRegions(mesh, &nreg, NULL, &rnames));
-  for (PetscInt k = 0; k < 2; k++) {
+  for (PetscInt k = 0; k < 4; k++) {
     hid_t ds;
     if (!v[k]) continue;
     PetscCheck(e->nregion == nreg && nreg > 0, PETSC_COMM_SELF, PETSC_ERR_ARG_SIZ,

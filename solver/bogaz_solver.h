@@ -241,6 +241,7 @@ PetscErrorCode SweScenarioWriterSetConvergence(SweScenarioWriter w, SweConvergen
 #define SWE_CONVERGENCE_FORMAT         "bogaz-mesh-convergence"
 #define SWE_CONVERGENCE_FORMAT_VERSION 2
 #define SWE_CONVERGENCE_MAX_DELTA_ETA  64
+#define SWE_CONVERGENCE_MAX_LEVELS     32
 /* A resolution within this relative distance of the studied range counts as inside it (and the
    model is evaluated at the range's end): provenances print resolutions with one decimal, so a
    14.14 m level's mesh says 14.1 m. */
@@ -274,6 +275,14 @@ PetscErrorCode SweConvergenceCheckRegions(SweConvergence c, PetscInt n, const ch
    the study (SweConvergenceGetRegions), NaN where no model applies. Not collective. */
 PetscErrorCode SweConvergenceEstimateRegions(SweConvergence c, SweConvergenceRegionQuantity q, PetscReal delta_eta, PetscReal h,
                                              PetscReal rel_error[], PetscBool *studied);
+/* A lower bound of the relative error of quantity q at a studied level h for delta_eta: for a
+   not-asymptotic quantity (no model: its levels change monotonically, but the order of the finest
+   three is not confirmed by the next) its change from h to the finest level; for a delta eta not
+   studied the smallest over the studied ones. NaN when h is not one of the study's levels (within
+   SWE_CONVERGENCE_RANGE_TOLERANCE) or the quantity is not a not-asymptotic one. Not collective. */
+PetscErrorCode SweConvergenceLowerBound(SweConvergence c, SweConvergenceQuantity q, PetscReal delta_eta, PetscReal h, PetscReal *lb);
+/* SweConvergenceLowerBound for every region's quantity q (one value per region, NaN where none). */
+PetscErrorCode SweConvergenceLowerBoundRegions(SweConvergence c, SweConvergenceRegionQuantity q, PetscReal delta_eta, PetscReal h, PetscReal lb[]);
 
 /* ------------------------------------------------------------------------------------- */
 /* Runs of scenarios into a scenario file: a sweep of steady states over delta eta by      */

@@ -8,16 +8,20 @@
 #include <stdio.h>
 #include <string.h>
 
-/* one quantity's error model f(h) = limit + C h^p at one delta eta; have = 0 when the study found none */
+/* one quantity's error model f(h) = limit + C h^p at one delta eta; have = 0 when the study found none;
+   have_lb: a not-asymptotic quantity's lower bounds of its error, lb[i] at the study's level i */
 typedef struct {
-  PetscBool have;
+  PetscBool have, have_lb;
   PetscReal limit, C, p;
+  PetscReal lb[SWE_CONVERGENCE_MAX_LEVELS];
 } Model;
 
 struct _p_SweConvergence {
   MPI_Comm  comm;
   char      path[PETSC_MAX_PATH_LEN];
   PetscReal hmin, hmax; /* the studied resolutions, m */
+  PetscInt  nlevel;     /* the levels, their resolutions in the study's order */
+  PetscReal hlevel[SWE_CONVERGENCE_MAX_LEVELS];
   PetscInt  ndeta;
   PetscReal deta[SWE_CONVERGENCE_MAX_DELTA_ETA];
   Model     model[SWE_CONVERGENCE_MAX_DELTA_ETA][SWE_CONVERGENCE_NQUANTITY];
@@ -85,13 +89,14 @@ static PetscErrorCode GetMember(const char path[], const char where[], const cJS
 }
 
 /* One quantity of delta_eta[k]: its status and, for a "monotone" one, limit, C and p. */
-static PetscErrorCode ReadModel(const char path[], const char where[], const cJSON *q, PetscReal hmin, PetscReal hmax, Model *m)
+static PetscErrorCode ReadModel(const char path[], const char where[], const cJSON *q, PetscReal hmin, PetscReal hmax, PetscInt nlevel, Model *m)
 {
   const cJSON *status;
 
   PetscFunctionBegin;
   PetscCall(GetMember(path, where, q, "status", PETSC_FALSE, &status));
-  m->have = PETSC_FALSE;
+  m->have    = PETSC_FALSE;
+  m->have_lb = PETSC_FALSE;
   if (!strcmp(status->valuestring, "monotone")) {
     PetscCall(GetNumber(path, where, q, "limit", &m->limit));
     PetscCall(GetNumber(path, where, q, "C", &m->C));
@@ -110,6 +115,21 @@ static PetscErrorCode ReadModel(const char path[], const char where[], const cJS
                PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
                "%s: member %sstatus '%s' is none of monotone, oscillatory, order-not-credible, not-converging, not-asymptotic, converged", path,
                where, status->valuestring);
+    /* a not-asymptotic quantity: its change to the finest level, per level, bounds its error below */
+    if (!strcmp(status->valuestring, "not-asymptotic")) {
+      const cJSON *lb;
+      PetscCall(GetMember(path, where, q, "rel_error_lower_bound", PETSC_TRUE, &lb));
+      PetscCheck(cJSON_GetArraySize(lb) == nlevel, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+                 "%s: member %srel_error_lower_bound has %d entries, not one per level (%" PetscInt_FMT ")", path, where, cJSON_GetArraySize(lb),
+                 nlevel);
+      for (PetscInt i = 0; i < nlevel; i++) {
+        const cJSON *v = cJSON_GetArrayItem(lb, (int)i);
+        PetscCheck(cJSON_IsNumber(v) && isfinite(v->valuedouble) && v->valuedouble >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+                   "%s: member %srel_error_lower_bound[%" PetscInt_FMT "] is not a finite number >= 0", path, where, i);
+        m->lb[i] = v->valuedouble;
+      }
+      m->have_lb = PETSC_TRUE;
+    }
     /* a converged quantity has no model but no error either: zero at every studied resolution */
     if (!strcmp(status->valuestring, "converged")) {
       m->have  = PETSC_TRUE;
@@ -204,7 +224,7 @@ static PetscErrorCode ParseRegions(const char path[], const char where[], const 
                 RegionQuantityNames[q], r);
       }
       PetscCall(PetscSNPrintf(wq, sizeof(wq), "%squantities[%d].", where, at[r * nq + q]));
-      ierr = ReadModel(path, wq, e, c->hmin, c->hmax, &c->rmodel[(k * c->nregion + r) * nq + q]);
+      ierr = ReadModel(path, wq, e, c->hmin, c->hmax, c->nlevel, &c->rmodel[(k * c->nregion + r) * nq + q]);
       if (!ierr) ierr = GetMember(path, wq, e, "where", PETSC_FALSE, &name);
       if (ierr) PetscCall(PetscFree(at));
       PetscCall(ierr);
@@ -239,10 +259,11 @@ static PetscErrorCode Parse(const char path[], const cJSON *root, SweConvergence
   PetscCheck(version == 1 || version == SWE_CONVERGENCE_FORMAT_VERSION, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
              "%s: member format_version is %g; this build reads versions 1 to %d", path, (double)version, SWE_CONVERGENCE_FORMAT_VERSION);
   PetscCall(GetMember(path, "", root, "levels", PETSC_TRUE, &levels));
-  PetscCheck(cJSON_GetArraySize(levels) >= 3, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
-             "%s: member levels has %d entries; a study needs at least 3", path, cJSON_GetArraySize(levels));
-  c->hmin = PETSC_MAX_REAL;
-  c->hmax = 0;
+  PetscCheck(cJSON_GetArraySize(levels) >= 3 && cJSON_GetArraySize(levels) <= SWE_CONVERGENCE_MAX_LEVELS, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+             "%s: member levels has %d entries; a study has 3 to %d", path, cJSON_GetArraySize(levels), SWE_CONVERGENCE_MAX_LEVELS);
+  c->nlevel = cJSON_GetArraySize(levels);
+  c->hmin   = PETSC_MAX_REAL;
+  c->hmax   = 0;
   for (int k = 0; k < cJSON_GetArraySize(levels); k++) {
     const cJSON *l = cJSON_GetArrayItem(levels, k);
     char         where[64];
@@ -251,8 +272,9 @@ static PetscErrorCode Parse(const char path[], const cJSON *root, SweConvergence
     PetscCheck(cJSON_IsObject(l), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: member levels[%d] is not an object", path, k);
     PetscCall(GetNumber(path, where, l, "resolution_m", &h));
     PetscCheck(h > 0, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: member %sresolution_m = %g is not positive", path, where, (double)h);
-    c->hmin = PetscMin(c->hmin, h);
-    c->hmax = PetscMax(c->hmax, h);
+    c->hmin      = PetscMin(c->hmin, h);
+    c->hmax      = PetscMax(c->hmax, h);
+    c->hlevel[k] = h;
   }
   PetscCall(GetMember(path, "", root, "delta_eta", PETSC_TRUE, &deta));
   c->ndeta = cJSON_GetArraySize(deta);
@@ -278,7 +300,7 @@ static PetscErrorCode Parse(const char path[], const cJSON *root, SweConvergence
       }
       PetscCheck(q, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: member %squantities has no quantity named '%s'", path, where, QuantityNames[j]);
       PetscCall(PetscSNPrintf(wq, sizeof(wq), "%squantities[%d].", where, found));
-      PetscCall(ReadModel(path, wq, q, c->hmin, c->hmax, &c->model[k][j]));
+      PetscCall(ReadModel(path, wq, q, c->hmin, c->hmax, c->nlevel, &c->model[k][j]));
     }
     PetscCall(ParseRegions(path, where, qs, k, c));
   }
@@ -386,6 +408,56 @@ PetscErrorCode SweConvergenceEstimateRegions(SweConvergence c, SweConvergenceReg
   for (PetscInt r = 0; r < c->nregion; r++) {
     for (PetscInt k = 0; k < c->ndeta; k++) m[k] = &c->rmodel[(k * c->nregion + r) * SWE_CONVERGENCE_NREGION_QUANTITY + q];
     EstimateModels(c, m, delta_eta, h, &rel_error[r], studied);
+  }
+  PetscFunctionReturn(0);
+}
+
+/* The lower bound at h for delta_eta from the quantities m[k]: at a studied level only (within
+   SWE_CONVERGENCE_RANGE_TOLERANCE); for a delta eta not studied the smallest of the studied ones. */
+static void LowerBoundModels(SweConvergence c, const Model *const m[], PetscReal delta_eta, PetscReal h, PetscReal *lb)
+{
+  PetscInt L = -1, k = -1;
+
+  *lb = NAN;
+  for (PetscInt i = 0; i < c->nlevel; i++)
+    if (PetscAbsReal(h - c->hlevel[i]) <= SWE_CONVERGENCE_RANGE_TOLERANCE * c->hlevel[i]) L = i;
+  if (L < 0) return;
+  for (PetscInt i = 0; i < c->ndeta; i++)
+    if (PetscAbsReal(c->deta[i] - delta_eta) < 1e-6) k = i;
+  if (k >= 0) {
+    if (m[k]->have_lb) *lb = m[k]->lb[L];
+  } else {
+    PetscReal b = PETSC_MAX_REAL;
+    for (PetscInt i = 0; i < c->ndeta; i++) {
+      if (!m[i]->have_lb) return;
+      b = PetscMin(b, m[i]->lb[L]);
+    }
+    *lb = b;
+  }
+}
+
+PetscErrorCode SweConvergenceLowerBound(SweConvergence c, SweConvergenceQuantity q, PetscReal delta_eta, PetscReal h, PetscReal *lb)
+{
+  const Model *m[SWE_CONVERGENCE_MAX_DELTA_ETA];
+
+  PetscFunctionBegin;
+  PetscCheck(q >= 0 && q < SWE_CONVERGENCE_NQUANTITY, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "quantity %d is not a SweConvergenceQuantity",
+             (int)q);
+  for (PetscInt k = 0; k < c->ndeta; k++) m[k] = &c->model[k][q];
+  LowerBoundModels(c, m, delta_eta, h, lb);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweConvergenceLowerBoundRegions(SweConvergence c, SweConvergenceRegionQuantity q, PetscReal delta_eta, PetscReal h, PetscReal lb[])
+{
+  const Model *m[SWE_CONVERGENCE_MAX_DELTA_ETA];
+
+  PetscFunctionBegin;
+  PetscCheck(q >= 0 && q < SWE_CONVERGENCE_NREGION_QUANTITY, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE,
+             "quantity %d is not a SweConvergenceRegionQuantity", (int)q);
+  for (PetscInt r = 0; r < c->nregion; r++) {
+    for (PetscInt k = 0; k < c->ndeta; k++) m[k] = &c->rmodel[(k * c->nregion + r) * SWE_CONVERGENCE_NREGION_QUANTITY + q];
+    LowerBoundModels(c, m, delta_eta, h, &lb[r]);
   }
   PetscFunctionReturn(0);
 }

@@ -35,7 +35,8 @@ struct _p_SweScenarioWriter {
   /* mesh error of the steady scenarios (borrowed study; NULL: none) */
   SweConvergence conv;
   PetscReal      resolution;
-  PetscReal     *rerr; /* the regions' errors: peak speed (nreg), mean speed (nreg); NULL: the study has no regional quantities */
+  PetscReal     *rerr; /* the regions' errors: peak speed (nreg), mean speed (nreg), then their lower bounds (2 nreg); NULL: the study has no regional
+                          quantities */
 };
 
 /* ------------------------------------------------------------ writer */
@@ -290,7 +291,7 @@ PetscErrorCode SweScenarioWriterSetConvergence(SweScenarioWriter w, SweConvergen
     PetscCall(BogazMeshGetRegions(w->mesh, NULL, NULL, &names));
     PetscCall(SweConvergenceCheckRegions(c, w->nreg, w->nreg ? names : NULL, "the scenarios' mesh"));
     PetscCall(SweConvergenceGetRegions(c, &nstudy, NULL));
-    if (nstudy > 0) PetscCall(PetscMalloc1(2 * nstudy, &w->rerr));
+    if (nstudy > 0) PetscCall(PetscMalloc1(4 * nstudy, &w->rerr));
   }
   w->conv       = c;
   w->resolution = resolution;
@@ -310,18 +311,27 @@ static PetscErrorCode MeshError(SweScenarioWriter w, PetscReal delta_eta, BogazS
   e->resolution = w->resolution;
   PetscCall(SweConvergenceEstimate(w->conv, SWE_CONVERGENCE_FLUX, delta_eta, w->resolution, &e->flux, &studied));
   PetscCall(SweConvergenceEstimate(w->conv, SWE_CONVERGENCE_PEAK_SPEED, delta_eta, w->resolution, &e->peak_speed, NULL));
-  *have = (PetscBool)(e->flux == e->flux || e->peak_speed == e->peak_speed);
+  PetscCall(SweConvergenceLowerBound(w->conv, SWE_CONVERGENCE_FLUX, delta_eta, w->resolution, &e->flux_lower_bound));
+  PetscCall(SweConvergenceLowerBound(w->conv, SWE_CONVERGENCE_PEAK_SPEED, delta_eta, w->resolution, &e->peak_speed_lower_bound));
+  *have = (PetscBool)(e->flux == e->flux || e->peak_speed == e->peak_speed || e->flux_lower_bound == e->flux_lower_bound ||
+                      e->peak_speed_lower_bound == e->peak_speed_lower_bound);
   if (w->rerr) {
     /* the regions of the study are those of the mesh (SweScenarioWriterSetConvergence) */
     PetscCall(SweConvergenceEstimateRegions(w->conv, SWE_CONVERGENCE_REGION_PEAK_SPEED, delta_eta, w->resolution, w->rerr, NULL));
     PetscCall(SweConvergenceEstimateRegions(w->conv, SWE_CONVERGENCE_REGION_MEAN_SPEED, delta_eta, w->resolution, w->rerr + w->nreg, NULL));
-    e->nregion           = w->nreg;
-    e->region_peak_speed = w->rerr;
-    e->region_mean_speed = w->rerr + w->nreg;
-    for (PetscInt r = 0; r < 2 * w->nreg; r++) *have = (PetscBool)(*have || w->rerr[r] == w->rerr[r]);
+    e->nregion = w->nreg;
+    PetscCall(SweConvergenceLowerBoundRegions(w->conv, SWE_CONVERGENCE_REGION_PEAK_SPEED, delta_eta, w->resolution, w->rerr + 2 * w->nreg));
+    PetscCall(SweConvergenceLowerBoundRegions(w->conv, SWE_CONVERGENCE_REGION_MEAN_SPEED, delta_eta, w->resolution, w->rerr + 3 * w->nreg));
+    e->region_peak_speed             = w->rerr;
+    e->region_mean_speed             = w->rerr + w->nreg;
+    e->region_peak_speed_lower_bound = w->rerr + 2 * w->nreg;
+    e->region_mean_speed_lower_bound = w->rerr + 3 * w->nreg;
+    for (PetscInt r = 0; r < 4 * w->nreg; r++) *have = (PetscBool)(*have || w->rerr[r] == w->rerr[r]);
   }
   if (studied) PetscCall(PetscSNPrintf(basis, len, "the study's delta eta %+.3f m", (double)delta_eta));
-  else PetscCall(PetscSNPrintf(basis, len, "the largest over the study's delta eta (%+.3f m not studied)", (double)delta_eta));
+  else
+    PetscCall(
+      PetscSNPrintf(basis, len, "the largest over the study's delta eta, the smallest for lower bounds (%+.3f m not studied)", (double)delta_eta));
   e->basis = basis;
   PetscFunctionReturn(0);
 }

@@ -203,7 +203,9 @@ static PetscErrorCode SetUpMeshError(SweConvergence conv, PetscReal h, const cha
                           (double)hmin, (double)hmax, path));
   } else {
     PetscCall(SweScenarioWriterSetConvergence(w, conv, h));
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  mesh error: the scenarios carry the relative errors at %.1f m of %s where it has an error model\n",
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD,
+                          "  mesh error: the scenarios carry the relative errors at %.1f m of %s where it has an error model, and lower bounds of "
+                          "them where it has those\n",
                           (double)h, path));
   }
   PetscFunctionReturn(0);

@@ -25,15 +25,17 @@ solve, source = bt.arguments(2)
 h5py, _ = bt.h5py_numpy()
 RES = 150.0  # m: coarse, so that each run takes seconds
 
-# a study of two delta eta on levels 100-200 m: flux models of orders 2 and 1.5, a peak speed that
-# oscillates at +0.35 m (no model: nothing written) and converges at order 1 at +0.77 m
+# a study of two delta eta on levels 100-200 m: flux models of orders 2 and 1.5, a peak speed that is
+# not in the asymptotic range at +0.35 m (no model; lower bounds per level, written at a studied
+# level only) and converges at order 1 at +0.77 m
 STUDY = {
     "format": "bogaz-mesh-convergence", "format_version": 2,
     "levels": [{"resolution_m": 200.0}, {"resolution_m": 141.42}, {"resolution_m": 100.0}],
     "delta_eta": [
         {"delta_eta_m": 0.35, "quantities": [
             {"name": "flux", "status": "monotone", "limit": 9000.0, "C": 0.02, "p": 2.0},
-            {"name": "peak_speed", "status": "oscillatory", "limit": None, "C": None, "p": None}]},
+            {"name": "peak_speed", "status": "not-asymptotic", "limit": None, "C": None, "p": 0.7,
+             "rel_error_lower_bound": [0.03, 0.011, 0.0]}]},
         {"delta_eta_m": 0.77, "quantities": [
             {"name": "flux", "status": "monotone", "limit": 14000.0, "C": -0.5, "p": 1.5},
             {"name": "peak_speed", "status": "monotone", "limit": 3.0, "C": 1e-4, "p": 1.0}]},
@@ -41,6 +43,7 @@ STUDY = {
 
 
 REGION_SETS = ("region_peak_speed_rel_error_estimate", "region_mean_speed_rel_error_estimate")
+BOUND_SETS = ("region_peak_speed_rel_error_lower_bound", "region_mean_speed_rel_error_lower_bound")
 
 
 def regional(names):
@@ -60,6 +63,8 @@ def regional(names):
         q77 = [{"name": f"region_peak_speed[{r}]", "where": name, "status": "monotone", "limit": 2.0 - 0.1 * r, "C": -1e-4 * (r + 2), "p": 1.2},
                {"name": f"region_mean_speed[{r}]", "where": name, "status": {0: "not-converging", 2: "not-asymptotic"}.get(r, "monotone"),
                 "limit": None if r in (0, 2) else 0.9, "C": None if r in (0, 2) else 2e-5, "p": {0: None, 2: 0.6}.get(r, 1.7)}]
+        if r == 2:
+            q77[1]["rel_error_lower_bound"] = [0.02, 0.008, 0.0]
         # interleaved with the scalar quantities' entries, peak and mean apart: the reader finds them by name
         s["delta_eta"][0]["quantities"] = q35[1:] + s["delta_eta"][0]["quantities"] + q35[:1]
         s["delta_eta"][1]["quantities"] += q77
@@ -166,7 +171,10 @@ with tempfile.TemporaryDirectory() as tmp:
                   "swe-solve with a regional study")
     for scen, k in (("deta_+0.350", 0), ("deta_+0.770", 1), ("deta_-0.200", None)):
         sets = region_sets(out, scen)
-        bt.expect(sorted(sets) == sorted(REGION_SETS), f"{scen}: the datasets {', '.join(REGION_SETS)} ({', '.join(sorted(sets))})")
+        bt.expect(sorted(sets) == sorted(REGION_SETS + BOUND_SETS),
+                  f"{scen}: the datasets {', '.join(REGION_SETS + BOUND_SETS)} ({', '.join(sorted(sets))})")
+        bt.expect(all(math.isnan(x) for k in BOUND_SETS if k in sets for x in sets[k][0]),
+                  f"{scen}: at {RES:g} m, not a studied level, no region has a lower bound (all NaN)")
         for ds, which in zip(REGION_SETS, ("peak", "mean")):
             if ds not in sets:
                 continue
@@ -190,6 +198,26 @@ with tempfile.TemporaryDirectory() as tmp:
     # the scalar attributes are as without regions
     b = scenarios(out)["deta_+0.770"]
     bt.expect(close(b.get("flux_rel_error_estimate", -1), flux_err(1, RES)), "the regional study keeps the scalar estimates")
+
+    # at a studied level (100 m): the not-asymptotic quantities' lower bounds there, nothing else new
+    out = os.path.join(tmp, "level.h5")
+    r = bt.run_ok([solve, "--geometry", geo, "--resolution", "100", "--delta-eta", "0.35,0.77,-0.2", "--out", out], "swe-solve at a studied level")
+    sc = scenarios(out)
+    a, b, c = sc["deta_+0.350"], sc["deta_+0.770"], sc["deta_-0.200"]
+    bt.expect(a.get("peak_speed_rel_error_lower_bound", -1) == 0.0 and "flux_rel_error_lower_bound" not in a
+              and close(a.get("flux_rel_error_estimate", -1), flux_err(0, 100.0)),
+              f"100 m, +0.35 m: the peak speed's lower bound there, 0 ({a.get('peak_speed_rel_error_lower_bound')}), the flux's estimate, no flux bound")
+    bt.expect(not [k for k in list(b) + list(c) if k.endswith("lower_bound")],
+              "100 m, +0.77 m (modelled) and -0.20 m (not studied, a studied delta eta without a bound): no lower bound")
+    lv = region_sets(out, "deta_+0.770")
+    bt.expect(lv[BOUND_SETS[1]][0][2] == 0.0 and all(math.isnan(x) for i, x in enumerate(lv[BOUND_SETS[1]][0]) if i != 2)
+              and bt.text(lv[BOUND_SETS[1]][1].get("error_of", "")) == "region_mean_speed_ms",
+              f"100 m, +0.77 m: region 2's mean speed has its lower bound, the others none ({list(lv[BOUND_SETS[1]][0][:4])})")
+    # the same study at 141.42 m, the middle level (its provenance prints 141.4 m)
+    out = os.path.join(tmp, "level2.h5")
+    r = bt.run_ok([solve, "--geometry", geo, "--resolution", "141.42", "--delta-eta", "0.35", "--out", out], "swe-solve at the middle level")
+    a = scenarios(out)["deta_+0.350"]
+    bt.expect(close(a.get("peak_speed_rel_error_lower_bound", -1), 0.011), f"141.42 m: the middle level's bound 0.011 ({a.get('peak_speed_rel_error_lower_bound')})")
 
     # a version 1 study (before the status not-asymptotic) is read as it is
     v1 = copy.deepcopy(STUDY)
@@ -242,6 +270,10 @@ with tempfile.TemporaryDirectory() as tmp:
     bad(lambda s: s["delta_eta"][1]["quantities"].pop(1), "member delta_eta[1].quantities has no quantity named 'peak_speed'")
     bad(lambda s: s["levels"][2].__setitem__("resolution_m", -5), "member levels[2].resolution_m = -5")
     bad(lambda s: s.__setitem__("format_version", 3), "member format_version is 3")
+    bad(lambda s: s["delta_eta"][0]["quantities"][1].pop("rel_error_lower_bound"), "member delta_eta[0].quantities[1].rel_error_lower_bound is missing")
+    bad(lambda s: s["delta_eta"][0]["quantities"][1]["rel_error_lower_bound"].pop(), "member delta_eta[0].quantities[1].rel_error_lower_bound has 2 entries")
+    bad(lambda s: s["delta_eta"][0]["quantities"][1]["rel_error_lower_bound"].__setitem__(0, -1),
+        "member delta_eta[0].quantities[1].rel_error_lower_bound[0] is not a finite number >= 0")
     bad(lambda s: s.pop("delta_eta"), "member delta_eta is missing")
 
     # bad regional quantities
