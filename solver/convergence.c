@@ -20,6 +20,7 @@ struct _p_SweConvergence {
   MPI_Comm  comm;
   char      path[PETSC_MAX_PATH_LEN];
   PetscReal hmin, hmax; /* the studied resolutions, m */
+  int       version;    /* the file's format_version */
   PetscInt  nlevel;     /* the levels, their resolutions in the study's order */
   PetscReal hlevel[SWE_CONVERGENCE_MAX_LEVELS];
   PetscInt  ndeta;
@@ -89,9 +90,11 @@ static PetscErrorCode GetMember(const char path[], const char where[], const cJS
 }
 
 /* One quantity of delta_eta[k]: its status and, for a "monotone" one, limit, C and p. */
-static PetscErrorCode ReadModel(const char path[], const char where[], const cJSON *q, PetscReal hmin, PetscReal hmax, PetscInt nlevel, Model *m)
+static PetscErrorCode ReadModel(const char path[], const char where[], const cJSON *q, SweConvergence c, Model *m)
 {
-  const cJSON *status;
+  const PetscReal hmin = c->hmin, hmax = c->hmax;
+  const PetscInt  nlevel = c->nlevel;
+  const cJSON    *status;
 
   PetscFunctionBegin;
   PetscCall(GetMember(path, where, q, "status", PETSC_FALSE, &status));
@@ -118,6 +121,8 @@ static PetscErrorCode ReadModel(const char path[], const char where[], const cJS
     /* a not-asymptotic quantity: its change to the finest level, per level, bounds its error below */
     if (!strcmp(status->valuestring, "not-asymptotic")) {
       const cJSON *lb;
+      PetscCheck(c->version >= 2, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: member %sstatus 'not-asymptotic' is of format_version 2, not %d",
+                 path, where, c->version);
       PetscCall(GetMember(path, where, q, "rel_error_lower_bound", PETSC_TRUE, &lb));
       PetscCheck(cJSON_GetArraySize(lb) == nlevel, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
                  "%s: member %srel_error_lower_bound has %d entries, not one per level (%" PetscInt_FMT ")", path, where, cJSON_GetArraySize(lb),
@@ -224,7 +229,7 @@ static PetscErrorCode ParseRegions(const char path[], const char where[], const 
                 RegionQuantityNames[q], r);
       }
       PetscCall(PetscSNPrintf(wq, sizeof(wq), "%squantities[%d].", where, at[r * nq + q]));
-      ierr = ReadModel(path, wq, e, c->hmin, c->hmax, c->nlevel, &c->rmodel[(k * c->nregion + r) * nq + q]);
+      ierr = ReadModel(path, wq, e, c, &c->rmodel[(k * c->nregion + r) * nq + q]);
       if (!ierr) ierr = GetMember(path, wq, e, "where", PETSC_FALSE, &name);
       if (ierr) PetscCall(PetscFree(at));
       PetscCall(ierr);
@@ -258,6 +263,7 @@ static PetscErrorCode Parse(const char path[], const cJSON *root, SweConvergence
   /* version 2 added the status not-asymptotic; a version 1 file is read as it is */
   PetscCheck(version == 1 || version == SWE_CONVERGENCE_FORMAT_VERSION, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
              "%s: member format_version is %g; this build reads versions 1 to %d", path, (double)version, SWE_CONVERGENCE_FORMAT_VERSION);
+  c->version = (int)version;
   PetscCall(GetMember(path, "", root, "levels", PETSC_TRUE, &levels));
   PetscCheck(cJSON_GetArraySize(levels) >= 3 && cJSON_GetArraySize(levels) <= SWE_CONVERGENCE_MAX_LEVELS, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
              "%s: member levels has %d entries; a study has 3 to %d", path, cJSON_GetArraySize(levels), SWE_CONVERGENCE_MAX_LEVELS);
@@ -300,7 +306,7 @@ static PetscErrorCode Parse(const char path[], const cJSON *root, SweConvergence
       }
       PetscCheck(q, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s: member %squantities has no quantity named '%s'", path, where, QuantityNames[j]);
       PetscCall(PetscSNPrintf(wq, sizeof(wq), "%squantities[%d].", where, found));
-      PetscCall(ReadModel(path, wq, q, c->hmin, c->hmax, c->nlevel, &c->model[k][j]));
+      PetscCall(ReadModel(path, wq, q, c, &c->model[k][j]));
     }
     PetscCall(ParseRegions(path, where, qs, k, c));
   }

@@ -222,6 +222,7 @@ with tempfile.TemporaryDirectory() as tmp:
     # a version 1 study (before the status not-asymptotic) is read as it is
     v1 = copy.deepcopy(STUDY)
     v1["format_version"] = 1
+    v1["delta_eta"][0]["quantities"][1] = {"name": "peak_speed", "status": "oscillatory", "limit": None, "C": None, "p": None}
     with open(study, "w") as fp:
         json.dump(v1, fp)
     out = os.path.join(tmp, "v1.h5")
@@ -270,6 +271,7 @@ with tempfile.TemporaryDirectory() as tmp:
     bad(lambda s: s["delta_eta"][1]["quantities"].pop(1), "member delta_eta[1].quantities has no quantity named 'peak_speed'")
     bad(lambda s: s["levels"][2].__setitem__("resolution_m", -5), "member levels[2].resolution_m = -5")
     bad(lambda s: s.__setitem__("format_version", 3), "member format_version is 3")
+    bad(lambda s: s.__setitem__("format_version", 1), "member delta_eta[0].quantities[1].status 'not-asymptotic' is of format_version 2, not 1")
     bad(lambda s: s["delta_eta"][0]["quantities"][1].pop("rel_error_lower_bound"), "member delta_eta[0].quantities[1].rel_error_lower_bound is missing")
     bad(lambda s: s["delta_eta"][0]["quantities"][1]["rel_error_lower_bound"].pop(), "member delta_eta[0].quantities[1].rel_error_lower_bound has 2 entries")
     bad(lambda s: s["delta_eta"][0]["quantities"][1]["rel_error_lower_bound"].__setitem__(0, -1),
