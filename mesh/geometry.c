@@ -1145,6 +1145,7 @@ PetscErrorCode BogazMeshCreateFromGeometry(MPI_Comm comm, BogazGeometry geom, Pe
   char               *prov;
   size_t              len;
   PetscBool           curved = PETSC_TRUE;
+  const char         *walls;
 
   PetscFunctionBegin;
   *mesh = NULL;
@@ -1173,10 +1174,10 @@ PetscErrorCode BogazMeshCreateFromGeometry(MPI_Comm comm, BogazGeometry geom, Pe
   } else PetscCall(BogazMeshCreateFromPolygon(comm, water, &params, mesh));
   PetscCall(BogazMeshSetDepthFromGeometry(*mesh, geom));
   PetscCall(BogazMeshSetRegionsFromGeometry(*mesh, geom));
-  len = strlen(provenance ? provenance : "") + strlen(geom->depth_label) + 16;
-  PetscCall(PetscMalloc1(len + 16, &prov));
-  PetscCall(
-    PetscSNPrintf(prov, len + 16, "%s%s; depth: %s", provenance ? provenance : "", curved ? ", curved walls" : ", polygon walls", geom->depth_label));
+  walls = curved ? ", curved walls" : ", polygon walls";
+  len   = strlen(provenance ? provenance : "") + strlen(walls) + strlen(geom->depth_label) + 16;
+  PetscCall(PetscMalloc1(len, &prov));
+  PetscCall(PetscSNPrintf(prov, len, "%s%s; depth: %s", provenance ? provenance : "", walls, geom->depth_label));
   PetscCall(BogazMeshSetInfo(*mesh, geom->crs, prov));
   PetscCall(PetscFree(prov));
   PetscFunctionReturn(0);

@@ -365,16 +365,29 @@ PetscErrorCode SweConvergenceGetPath(SweConvergence c, const char **path)
 }
 
 /* The relative error at h for delta_eta from the models m[k] of one quantity at the study's delta eta k. */
-static void EstimateModels(SweConvergence c, const Model *const m[], PetscReal delta_eta, PetscReal h, PetscReal *rel_error, PetscBool *studied)
+/* The index of delta_eta among the study's delta eta, -1 if the study did not solve it. */
+static PetscInt StudiedIndex(SweConvergence c, PetscReal delta_eta)
 {
   PetscInt k = -1;
+  for (PetscInt i = 0; i < c->ndeta; i++)
+    if (PetscAbsReal(c->deta[i] - delta_eta) < 1e-6) k = i;
+  return k;
+}
+
+/* Region r's models of quantity q at every studied delta eta. */
+static void RegionModels(SweConvergence c, SweConvergenceRegionQuantity q, PetscInt r, const Model *m[])
+{
+  for (PetscInt k = 0; k < c->ndeta; k++) m[k] = &c->rmodel[(k * c->nregion + r) * SWE_CONVERGENCE_NREGION_QUANTITY + q];
+}
+
+static void EstimateModels(SweConvergence c, const Model *const m[], PetscReal delta_eta, PetscReal h, PetscReal *rel_error, PetscBool *studied)
+{
+  PetscInt k = StudiedIndex(c, delta_eta);
 
   *rel_error = NAN;
   if (studied) *studied = PETSC_FALSE;
   if (!(h >= c->hmin * (1 - SWE_CONVERGENCE_RANGE_TOLERANCE) && h <= c->hmax * (1 + SWE_CONVERGENCE_RANGE_TOLERANCE))) return;
   h = PetscMin(PetscMax(h, c->hmin), c->hmax);
-  for (PetscInt i = 0; i < c->ndeta; i++)
-    if (PetscAbsReal(c->deta[i] - delta_eta) < 1e-6) k = i;
   if (k >= 0) {
     if (m[k]->have) *rel_error = PetscAbsReal(m[k]->C) * PetscPowReal(h, m[k]->p) / PetscAbsReal(m[k]->limit);
     if (studied) *studied = PETSC_TRUE;
@@ -412,7 +425,7 @@ PetscErrorCode SweConvergenceEstimateRegions(SweConvergence c, SweConvergenceReg
              "quantity %d is not a SweConvergenceRegionQuantity", (int)q);
   if (studied) *studied = PETSC_FALSE;
   for (PetscInt r = 0; r < c->nregion; r++) {
-    for (PetscInt k = 0; k < c->ndeta; k++) m[k] = &c->rmodel[(k * c->nregion + r) * SWE_CONVERGENCE_NREGION_QUANTITY + q];
+    RegionModels(c, q, r, m);
     EstimateModels(c, m, delta_eta, h, &rel_error[r], studied);
   }
   PetscFunctionReturn(0);
@@ -422,14 +435,12 @@ PetscErrorCode SweConvergenceEstimateRegions(SweConvergence c, SweConvergenceReg
    SWE_CONVERGENCE_RANGE_TOLERANCE); for a delta eta not studied the smallest of the studied ones. */
 static void LowerBoundModels(SweConvergence c, const Model *const m[], PetscReal delta_eta, PetscReal h, PetscReal *lb)
 {
-  PetscInt L = -1, k = -1;
+  PetscInt L = -1, k = StudiedIndex(c, delta_eta);
 
   *lb = NAN;
   for (PetscInt i = 0; i < c->nlevel; i++)
     if (PetscAbsReal(h - c->hlevel[i]) <= SWE_CONVERGENCE_RANGE_TOLERANCE * c->hlevel[i]) L = i;
   if (L < 0) return;
-  for (PetscInt i = 0; i < c->ndeta; i++)
-    if (PetscAbsReal(c->deta[i] - delta_eta) < 1e-6) k = i;
   if (k >= 0) {
     if (m[k]->have_lb) *lb = m[k]->lb[L];
   } else {
@@ -462,7 +473,7 @@ PetscErrorCode SweConvergenceLowerBoundRegions(SweConvergence c, SweConvergenceR
   PetscCheck(q >= 0 && q < SWE_CONVERGENCE_NREGION_QUANTITY, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE,
              "quantity %d is not a SweConvergenceRegionQuantity", (int)q);
   for (PetscInt r = 0; r < c->nregion; r++) {
-    for (PetscInt k = 0; k < c->ndeta; k++) m[k] = &c->rmodel[(k * c->nregion + r) * SWE_CONVERGENCE_NREGION_QUANTITY + q];
+    RegionModels(c, q, r, m);
     LowerBoundModels(c, m, delta_eta, h, &lb[r]);
   }
   PetscFunctionReturn(0);
