@@ -320,12 +320,18 @@ PetscErrorCode SweSweepGetDeltaEta(SweSweep sweep, PetscInt *n, const PetscReal 
 /* Solve this event instead of the sweep (kept, borrowed: it must outlive SweSweepSolve; NULL: the sweep). */
 PetscErrorCode SweSweepSetEvent(SweSweep sweep, const SweEvent *ev);
 PetscErrorCode SweSweepSetMonitor(SweSweep sweep, SweSweepMonitorFn fn, void *ctx);
+/* Solve every scenario of the sweep from rest (PETSC_TRUE), so that none depends on the sweep's other values,
+   instead of from its neighbour's state (the default; faster, and the same state where the steady state is
+   unique). Option -swe_sweep_from_rest. */
+PetscErrorCode SweSweepSetFromRest(SweSweep sweep, PetscBool from_rest);
+PetscErrorCode SweSweepSetFromOptions(SweSweep sweep);
 /* Solve into the writer, committing every scenario as it completes. The sweep goes up from rest
    through the non-negative values in order, then from the first of them down through the negative
    ones; each by continuation in delta eta (secant predictor from the last two states, steps of at
    most 1 m halved on failure down to 1 cm; an error naming delta eta and the residual when even
-   that fails). An event starts from the steady state of its first forcing, reached by continuation
-   from rest, and is marched with SweSolverSolveTransient. Collective. */
+   that fails). Two layers: a march from the neighbour's state (first step -swe_ptc_dt0_warm) that
+   takes more steps than the last march from rest is abandoned for a march from rest. An event starts from the steady state of its first forcing,
+   reached by continuation from rest, and is marched with SweSolverSolveTransient. Collective. */
 PetscErrorCode SweSweepSolve(SweSweep sweep, SweSolver s, SweScenarioWriter w);
 
 #if defined(__cplusplus)

@@ -49,7 +49,8 @@ struct _p_SweSolver {
   PetscBool  setup, linearised;
   PetscReal  shift;         /* TS shift (0 for steady) */
   PetscBool  transient;     /* time terms present */
-  PetscReal  ptc_dt0;       /* two layers: first pseudo-time step of a steady solve, s */
+  PetscReal  ptc_dt0;       /* two layers: first pseudo-time step of a steady solve from rest, s */
+  PetscReal  ptc_dt0_warm;  /* two layers: first pseudo-time step of a steady solve from the current state, s */
   PetscInt   ptc_max_steps; /* two layers: most pseudo-time steps */
   PetscReal  ptc_du;        /* two layers: velocity change per pseudo-time step that sets the next step, m/s (0: SER) */
 

@@ -382,6 +382,7 @@ static PetscErrorCode Run(int argc, char **argv)
     PetscCall(SweSolverSetLatitude(s, lat));
   }
   PetscCall(SweSolverSetFromOptions(s));
+  PetscCall(SweSweepSetFromOptions(sweep));
   PetscCall(LoadMeshErrorStudy(geometry, &conv)); /* a bad study is refused before any meshing too */
   PetscCall(BogazGeometryGetStations(geom, &nst, &stations));
   PetscCall(BogazGeometryGetRoute(geom, "centreline", &cl));

@@ -174,9 +174,13 @@ PetscErrorCode SweSolverCreate(MPI_Comm comm, BogazMesh mesh, SweSolver *s)
   PetscCallMPI(MPI_Comm_rank(comm, &S->rank));
   PetscCallMPI(MPI_Comm_size(comm, &S->size));
   PetscCall(SweParamsDefault(&S->par));
-  S->rtol_ref      = 1e-10;
-  S->nl            = 1;
-  S->ptc_dt0       = 10;
+  S->rtol_ref = 1e-10;
+  S->nl       = 1;
+  S->ptc_dt0  = 10;
+  /* s: on the Bosphorus at 80 m the sweep 0.1, 0.2, 0.3, 0.35 m, each from its neighbour's state, took 10, 20, 47 and 15
+     steps with 1e4 s, 13, 33, 45 and 24 with 1e3 s (16 to 0.1 m with 1e2 s), against 92-117 each from rest with
+     -swe_ptc_dt0, to the same states (1e-8 m/s) */
+  S->ptc_dt0_warm  = 1e4;
   S->ptc_max_steps = 2000; /* the Bosphorus at 80 m takes 67-152 (delta eta -0.2 to 0.77 m) */
   /* m/s: SER held the strait's step at 2 s for hundreds of steps; on the Bosphorus at 80 m, delta eta 0.35 m,
      0.1 took 318 steps, 0.3 117, 0.5 90, 1 75, 2 99 (the same state): a thin lower layer's velocity in the
@@ -381,8 +385,11 @@ PetscErrorCode SweSolverSetFromOptions(SweSolver s)
   PetscCall(PetscOptionsReal("-swe_u_ref", "speed of the linearised start-up friction (m/s)", "SweParams", p->u_ref, &p->u_ref, NULL));
   PetscCall(PetscOptionsBool("-swe_advection", "include advection", "SweParams", p->advection, &p->advection, NULL));
   PetscCall(PetscOptionsReal("-swe_rtol", "Newton tolerance relative to the residual at rest", "SweSolver", s->rtol_ref, &s->rtol_ref, NULL));
-  PetscCall(
-    PetscOptionsReal("-swe_ptc_dt0", "two-layer: first pseudo-time step of the steady solve (s)", "SweSolver", s->ptc_dt0, &s->ptc_dt0, NULL));
+  PetscCall(PetscOptionsReal("-swe_ptc_dt0", "two-layer: first pseudo-time step of a steady solve from rest (s)", "SweSolver", s->ptc_dt0,
+                             &s->ptc_dt0, NULL));
+  PetscCall(PetscOptionsReal("-swe_ptc_dt0_warm",
+                             "two-layer: first pseudo-time step of a steady solve from the current state, e.g. a neighbour's (s)", "SweSolver",
+                             s->ptc_dt0_warm, &s->ptc_dt0_warm, NULL));
   PetscCall(PetscOptionsInt("-swe_ptc_max_steps", "two-layer: most pseudo-time steps of the steady solve", "SweSolver", s->ptc_max_steps,
                             &s->ptc_max_steps, NULL));
   PetscCall(PetscOptionsReal("-swe_ptc_du",
@@ -393,6 +400,8 @@ PetscErrorCode SweSolverSetFromOptions(SweSolver s)
              (double)s->ptc_du);
   PetscCheck(s->ptc_dt0 > 0 && PetscIsNormalReal(s->ptc_dt0), s->comm, PETSC_ERR_ARG_OUTOFRANGE, "-swe_ptc_dt0 %g is not a positive time step",
              (double)s->ptc_dt0);
+  PetscCheck(s->ptc_dt0_warm > 0 && PetscIsNormalReal(s->ptc_dt0_warm), s->comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-swe_ptc_dt0_warm %g is not a positive time step", (double)s->ptc_dt0_warm);
   PetscCheck(s->ptc_max_steps > 0, s->comm, PETSC_ERR_ARG_OUTOFRANGE, "-swe_ptc_max_steps %" PetscInt_FMT " is not positive", s->ptc_max_steps);
   PetscFunctionReturn(0);
 }
@@ -894,7 +903,8 @@ static PetscErrorCode MaxVelocityChange(SweSolver s, Vec dU, PetscReal *du)
    whole channel through hydraulic controls at its ends: plain Newton does not reach that state, while
    the pseudo-time steps follow the gravity currents the exchange starts as. A step that raises the
    residual more than tenfold or leaves a non-finite one is retried with dt / 4. The first dt is
-   -swe_ptc_dt0 (10 s), and steps stop after -swe_ptc_max_steps. Newton's tolerance as SolveSteadyOnce's
+   -swe_ptc_dt0 (10 s) from rest and -swe_ptc_dt0_warm (1e4 s) from the current state (a neighbour's, whose
+   transient is shorter), and steps stop after -swe_ptc_max_steps. Newton's tolerance as SolveSteadyOnce's
    (relative to the residual at rest). Manufactured solutions too: Newton from the linearised start
    stalled on one of their levels once the interface the layers see was clamped at the bed.
    With -swe_ptc_du > 0 the step follows the state instead: dt is scaled by target / (largest velocity
@@ -906,7 +916,8 @@ static PetscErrorCode SolveTwoLayerPseudo(SweSolver s, SweGuess guess, PetscBool
   Vec                U0, Z, dU, Fn;
   KSP                ksp;
   KSPConvergedReason kr;
-  PetscReal          ref, fn, fnew, dt = s->ptc_dt0, du = 0;
+  const PetscReal    dt0 = guess == SWE_GUESS_CURRENT ? s->ptc_dt0_warm : s->ptc_dt0;
+  PetscReal          ref, fn, fnew, dt = dt0, du = 0;
   PetscInt           steps = 0, nlu = 0;
   PetscBool          reject;
 
@@ -954,7 +965,7 @@ static PetscErrorCode SolveTwoLayerPseudo(SweSolver s, SweGuess guess, PetscBool
     }
     if (reject) {
       dt /= 4;
-      if (dt < 1e-6 * s->ptc_dt0) break;
+      if (dt < 1e-6 * dt0) break;
       continue;
     }
     PetscCall(VecSwap(s->F, Fn));

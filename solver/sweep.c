@@ -14,6 +14,7 @@ struct _p_SweSweep {
   const SweEvent   *ev;
   SweSweepMonitorFn monitor;
   void             *mctx;
+  PetscBool         from_rest; /* every scenario from rest instead of from its neighbour's state */
 };
 
 PetscErrorCode SweSweepCreate(MPI_Comm comm, SweSweep *sweep)
@@ -64,6 +65,23 @@ PetscErrorCode SweSweepSetEvent(SweSweep sw, const SweEvent *ev)
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode SweSweepSetFromRest(SweSweep sw, PetscBool from_rest)
+{
+  PetscFunctionBegin;
+  sw->from_rest = from_rest;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SweSweepSetFromOptions(SweSweep sw)
+{
+  PetscFunctionBegin;
+  PetscOptionsBegin(sw->comm, NULL, "Sweep of steady scenarios", "SweSweep");
+  PetscCall(PetscOptionsBool("-swe_sweep_from_rest", "solve every scenario of a sweep from rest, not from its neighbour's state",
+                             "SweSweepSetFromRest", sw->from_rest, &sw->from_rest, NULL));
+  PetscOptionsEnd();
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode SweSweepSetMonitor(SweSweep sw, SweSweepMonitorFn fn, void *ctx)
 {
   PetscFunctionBegin;
@@ -81,19 +99,49 @@ static PetscErrorCode Monitor(SweSweep sw, SweSolver s, SweScenarioWriter w, con
 
 /* ------------------------------------------------------------ continuation */
 
-/* Continuation state: the last converged state before the current one, for the secant predictor. */
+/* Continuation state: the last converged state before the current one, for the secant predictor, and the
+   pseudo-time steps of the last two-layer march from rest. */
 typedef struct {
   Vec       prev; /* state at dprev */
   PetscReal dprev;
   PetscBool have;
+  PetscInt  rest_steps;
 } Branch;
+
+/* One steady solve at the solver's delta eta, from rest or from the current state (with one layer: Newton).
+   A two-layer march from the current state gets at most the steps of the last march from rest: a neighbour
+   further away can take longer than rest (on the straight test strait, 200 m, 105 steps from the state at
+   0.1 m to 0.35 m against 42 from rest), and beyond them the scenario is marched from rest instead. */
+static PetscErrorCode SolveOnce(SweSolver s, Branch *b, PetscBool at_rest, PetscBool *conv, PetscInt *its)
+{
+  PetscInt nl, n, max = s->ptc_max_steps;
+
+  PetscFunctionBegin;
+  PetscCall(SweSolverGetLayerCount(s, &nl));
+  *its = 0;
+  if (nl == 2 && !at_rest) {
+    if (b->rest_steps > 0) s->ptc_max_steps = PetscMin(max, b->rest_steps);
+    PetscCall(SweSolverSolveSteady(s, SWE_GUESS_CURRENT, conv));
+    s->ptc_max_steps = max;
+    PetscCall(SweSolverGetSolveInfo(s, &n, NULL, NULL, NULL));
+    *its += n;
+    if (*conv) PetscFunctionReturn(0);
+    PetscCall(PetscInfo(NULL, "the two-layer march from the neighbour's state did not converge in %" PetscInt_FMT " steps; marching from rest\n", n));
+    at_rest = PETSC_TRUE;
+  }
+  PetscCall(SweSolverSolveSteady(s, at_rest ? SWE_GUESS_LINEAR : SWE_GUESS_CURRENT, conv));
+  PetscCall(SweSolverGetSolveInfo(s, &n, NULL, NULL, NULL));
+  *its += n;
+  if (*conv && at_rest && nl == 2) b->rest_steps = n;
+  PetscFunctionReturn(0);
+}
 
 /* Solve at target by continuation from the solver's state at *cur (secant predictor from the last two
    converged states; steps of at most 1 m, halved on failure down to 1 cm). */
 static PetscErrorCode Continue(SweSolver s, Branch *b, PetscReal *cur, PetscReal target, PetscBool at_rest, PetscInt *its_total)
 {
   PetscReal step = target - *cur, maxstep = 1.0;
-  PetscInt  its;
+  PetscInt  its = 0;
   PetscReal fnorm, f0;
   Vec       U, save;
 
@@ -109,8 +157,8 @@ static PetscErrorCode Continue(SweSolver s, Branch *b, PetscReal *cur, PetscReal
     if (!at_rest && b->have && b->dprev != *cur)
       PetscCall(VecAXPBY(U, -(next - *cur) / (*cur - b->dprev), 1 + (next - *cur) / (*cur - b->dprev), b->prev));
     PetscCall(SweSolverSetDeltaEta(s, next, 0));
-    PetscCall(SweSolverSolveSteady(s, at_rest ? SWE_GUESS_LINEAR : SWE_GUESS_CURRENT, &conv));
-    PetscCall(SweSolverGetSolveInfo(s, &its, &fnorm, &f0, NULL));
+    PetscCall(SolveOnce(s, b, at_rest, &conv, &its));
+    PetscCall(SweSolverGetSolveInfo(s, NULL, &fnorm, &f0, NULL));
     *its_total += its;
     if (conv) {
       at_rest = PETSC_FALSE;
@@ -160,19 +208,16 @@ static PetscErrorCode SolveScenario(SweSweep sw, SweSolver s, SweScenarioWriter 
 static PetscErrorCode SolveSweep(SweSweep sw, SweSolver s, SweScenarioWriter w)
 {
   PetscReal order[SWE_SWEEP_MAX_DELTA_ETA], cur = 0, d0 = 0;
-  PetscInt  n    = sw->n, nl;
+  PetscInt  n    = sw->n;
   Vec       U0   = NULL, U;
-  PetscBool rest = PETSC_TRUE, cold;
-  Branch    b    = {NULL, 0, PETSC_FALSE};
+  PetscBool rest = PETSC_TRUE, cold = sw->from_rest;
+  Branch    b = {NULL, 0, PETSC_FALSE, 0};
 
   PetscFunctionBegin;
-  /* two layers: every scenario from rest, so that a scenario does not depend on the sweep's other values.
-     The two-layer steady state need not be unique (the lock exchange's, README "Two-layer currents"): on
-     the straight test strait (200 m) the march from the state at delta eta 0.1 m to 0.35 m took 1,407
-     steps and reached a state 0.06 % off in flux from the one reached from rest in 31. On the Bosphorus at
-     80 m the march from a neighbour 0.05-0.15 m away took 19-107 steps against 74-115 from rest. */
-  PetscCall(SweSolverGetLayerCount(s, &nl));
-  cold = (PetscBool)(nl == 2);
+  /* from_rest: every scenario from rest, so that none depends on the sweep's other values. The two-layer
+     steady state need not be unique (the lock exchange's, README "Two-layer currents"); on the Bosphorus at
+     80 m each neighbour's march reached the state reached from rest to 1e-8 m/s, in 10-47 steps against
+     80-117 from rest. */
   PetscCall(PetscArraycpy(order, sw->deta, n));
   PetscCall(PetscSortReal(n, order));
   PetscCall(SweSolverGetState(s, &U));
@@ -238,7 +283,7 @@ static PetscErrorCode SolveEvent(SweSweep sw, SweSolver s, SweScenarioWriter w)
   PetscCall(SweSolverSetWind(s, w0, f0));
   /* the event starts from the steady state of its initial forcing */
   {
-    Branch b = {NULL, 0, PETSC_FALSE};
+    Branch b = {NULL, 0, PETSC_FALSE, 0};
     Vec    U;
     PetscCall(SweSolverGetState(s, &U));
     PetscCall(VecDuplicate(U, &b.prev));

@@ -219,6 +219,8 @@ with tempfile.TemporaryDirectory() as tmp:
          "open-south basin's upper water (-swe_rho_basin_south), 1030. kg/m^3, must lie between the layers' densities", H5)
     case("swe-solve", "basin's upper water lighter than the upper layer", S + ["--column", "two-layer", "-swe_rho_basin_north", "1000", "--out", "out.h5"],
          "open-north basin's upper water (-swe_rho_basin_north), 1000. kg/m^3, must lie between", H5)
+    case("swe-solve", "warm first pseudo-time step not positive", S + ["--column", "two-layer", "-swe_ptc_dt0_warm", "0", "--out", "out.h5"],
+         "-swe_ptc_dt0_warm 0. is not a positive time step", H5)
     case("swe-solve", "delta eta beyond 2 m", S + ["--delta-eta", "2.5", "--out", "out.h5"], "outside the allowed range", H5)
     case("swe-solve", "empty delta eta list entry", S + ["--delta-eta", "0.1,,0.2", "--out", "out.h5"], "empty list entry", H5)
     case("swe-solve", "NaN friction coefficient", S + ["--friction", "manning:nan", "--out", "out.h5"], "not a finite number", H5)

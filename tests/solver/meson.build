@@ -26,6 +26,8 @@ if get_option('benchmarks')
             workdir : meson.current_build_dir(), timeout : 900)
   # a cold two-layer scenario against the single-layer one on the Bosphorus at 80 m (target <= 3x)
   benchmark('bench_two_layer', find_program('bench_two_layer.sh'), args : [swe_solve], suite : 'solver', timeout : 1800)
+  # the two-layer sweep by continuation in delta eta against the same sweep from rest, and the single layer's
+  benchmark('bench_two_layer_sweep', find_program('bench_two_layer_sweep.sh'), args : [swe_solve], suite : 'solver', timeout : 3600)
 endif
 
 if python3.found()
@@ -43,6 +45,7 @@ if python3.found()
   test('test_convergence_analysis', python3, args : [files('test_convergence_analysis.py'), join_paths(meson.project_source_root(), 'examples')],
        suite : ['solver', 'unit'], timeout : 60)
   test('test_two_layer_tool', python3, args : [files('test_two_layer_tool.py'), swe_solve], suite : ['solver', 'cli'], timeout : 600)
+  test('test_two_layer_sweep', python3, args : [files('test_two_layer_sweep.py'), swe_solve], suite : ['solver', 'cli'], timeout : 300)
 endif
 
 if python3.found()
