@@ -178,8 +178,8 @@ PetscErrorCode SweSolverCreate(MPI_Comm comm, BogazMesh mesh, SweSolver *s)
   S->nl       = 1;
   S->ptc_dt0  = 10;
   /* s: on the Bosphorus at 80 m the sweep 0.1, 0.2, 0.3, 0.35 m, each from its neighbour's state, took 10, 20, 47 and 15
-     steps with 1e4 s, 13, 33, 45 and 24 with 1e3 s (16 to 0.1 m with 1e2 s), against 92-117 each from rest with
-     -swe_ptc_dt0, to the same states (1e-8 m/s) */
+     steps with 1e4 s, 13, 33, 45 and 24 with 1e3 s (16 to 0.1 m with 1e2 s), against 87-117 each from rest with
+     -swe_ptc_dt0, to the same states (4e-8 of each field's largest value) */
   S->ptc_dt0_warm  = 1e4;
   S->ptc_max_steps = 2000; /* the Bosphorus at 80 m takes 67-152 (delta eta -0.2 to 0.77 m) */
   /* m/s: SER held the strait's step at 2 s for hundreds of steps; on the Bosphorus at 80 m, delta eta 0.35 m,

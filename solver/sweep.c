@@ -216,8 +216,8 @@ static PetscErrorCode SolveSweep(SweSweep sw, SweSolver s, SweScenarioWriter w)
   PetscFunctionBegin;
   /* from_rest: every scenario from rest, so that none depends on the sweep's other values. The two-layer
      steady state need not be unique (the lock exchange's, README "Two-layer currents"); on the Bosphorus at
-     80 m each neighbour's march reached the state reached from rest to 1e-8 m/s, in 10-47 steps against
-     80-117 from rest. */
+     80 m each neighbour's march reached the state reached from rest to 1.4e-7 of each field's largest value,
+     in 9-81 steps against 87-277 from rest. */
   PetscCall(PetscArraycpy(order, sw->deta, n));
   PetscCall(PetscSortReal(n, order));
   PetscCall(SweSolverGetState(s, &U));

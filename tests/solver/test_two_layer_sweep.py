@@ -24,7 +24,7 @@ h5py, np = bt.h5py_numpy()
 
 FIELDS = ["u", "v", "eta", "u_lower", "v_lower", "interface"]
 # both marches stop at Newton's tolerance (1e-10 of the residual at rest): measured here up to 2.7e-9 of a field's
-# largest value (the lower layer's v at 0.12 m), on the Bosphorus at 80 m up to 4e-9; another steady state of the
+# largest value (the lower layer's v at 0.12 m), on the Bosphorus at 80 m up to 1.4e-7; another steady state of the
 # straight strait differed by 0.06 % in flux
 SAME_STATE = 1e-6
 DETA = "0.1,0.12,0.35"
