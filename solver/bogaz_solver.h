@@ -330,8 +330,9 @@ PetscErrorCode SweSweepSetFromOptions(SweSweep sweep);
    ones; each by continuation in delta eta (secant predictor from the last two states, steps of at
    most 1 m halved on failure down to 1 cm; an error naming delta eta and the residual when even
    that fails). Two layers: a march from the neighbour's state (first step -swe_ptc_dt0_warm) that
-   takes more steps than the last march from rest is abandoned for a march from rest. An event starts from the steady state of its first forcing,
-   reached by continuation from rest, and is marched with SweSolverSolveTransient. Collective. */
+   takes more steps than the last march from rest is abandoned for a march from rest. An event starts
+   from the steady state of its first forcing, reached by continuation from rest, and is marched with
+   SweSolverSolveTransient. Collective. */
 PetscErrorCode SweSweepSolve(SweSweep sweep, SweSolver s, SweScenarioWriter w);
 
 #if defined(__cplusplus)
