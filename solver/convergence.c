@@ -364,7 +364,6 @@ PetscErrorCode SweConvergenceGetPath(SweConvergence c, const char **path)
   PetscFunctionReturn(0);
 }
 
-/* The relative error at h for delta_eta from the models m[k] of one quantity at the study's delta eta k. */
 /* The index of delta_eta among the study's delta eta, -1 if the study did not solve it. */
 static PetscInt StudiedIndex(SweConvergence c, PetscReal delta_eta)
 {
@@ -374,12 +373,19 @@ static PetscInt StudiedIndex(SweConvergence c, PetscReal delta_eta)
   return k;
 }
 
+/* The strait's models of quantity q at every studied delta eta. */
+static void QuantityModels(SweConvergence c, SweConvergenceQuantity q, const Model *m[])
+{
+  for (PetscInt k = 0; k < c->ndeta; k++) m[k] = &c->model[k][q];
+}
+
 /* Region r's models of quantity q at every studied delta eta. */
 static void RegionModels(SweConvergence c, SweConvergenceRegionQuantity q, PetscInt r, const Model *m[])
 {
   for (PetscInt k = 0; k < c->ndeta; k++) m[k] = &c->rmodel[(k * c->nregion + r) * SWE_CONVERGENCE_NREGION_QUANTITY + q];
 }
 
+/* The relative error at h for delta_eta from the models m[k] of one quantity at the study's delta eta k. */
 static void EstimateModels(SweConvergence c, const Model *const m[], PetscReal delta_eta, PetscReal h, PetscReal *rel_error, PetscBool *studied)
 {
   PetscInt k = StudiedIndex(c, delta_eta);
@@ -410,7 +416,7 @@ PetscErrorCode SweConvergenceEstimate(SweConvergence c, SweConvergenceQuantity q
   PetscFunctionBegin;
   PetscCheck(q >= 0 && q < SWE_CONVERGENCE_NQUANTITY, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "quantity %d is not a SweConvergenceQuantity",
              (int)q);
-  for (PetscInt k = 0; k < c->ndeta; k++) m[k] = &c->model[k][q];
+  QuantityModels(c, q, m);
   EstimateModels(c, m, delta_eta, h, rel_error, studied);
   PetscFunctionReturn(0);
 }
@@ -460,7 +466,7 @@ PetscErrorCode SweConvergenceLowerBound(SweConvergence c, SweConvergenceQuantity
   PetscFunctionBegin;
   PetscCheck(q >= 0 && q < SWE_CONVERGENCE_NQUANTITY, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "quantity %d is not a SweConvergenceQuantity",
              (int)q);
-  for (PetscInt k = 0; k < c->ndeta; k++) m[k] = &c->model[k][q];
+  QuantityModels(c, q, m);
   LowerBoundModels(c, m, delta_eta, h, lb);
   PetscFunctionReturn(0);
 }

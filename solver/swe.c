@@ -181,7 +181,7 @@ PetscErrorCode SweSolverCreate(MPI_Comm comm, BogazMesh mesh, SweSolver *s)
      steps with 1e4 s, 13, 33, 45 and 24 with 1e3 s (16 to 0.1 m with 1e2 s), against 87-117 each from rest with
      -swe_ptc_dt0, to the same states (4e-8 of each field's largest value) */
   S->ptc_dt0_warm  = 1e4;
-  S->ptc_max_steps = 2000; /* the Bosphorus at 80 m takes 67-152 (delta eta -0.2 to 0.77 m) */
+  S->ptc_max_steps = 2000; /* the Bosphorus at 80 m takes 67-277 from rest (delta eta -0.2 to 0.77 m) */
   /* m/s: SER held the strait's step at 2 s for hundreds of steps; on the Bosphorus at 80 m, delta eta 0.35 m,
      0.1 took 318 steps, 0.3 117, 0.5 90, 1 75, 2 99 (the same state): a thin lower layer's velocity in the
      deep pockets sets the largest change, and a smaller target follows its sloshing */
@@ -617,8 +617,9 @@ static PetscErrorCode SetUpEndFractions(SweSolver s)
    the corners a strait mesh's curved walls keep. */
 static PetscErrorCode SetUpWallConstraints(SweSolver s)
 {
-  PetscInt  *vcount;
-  PetscReal *vn;
+  PetscInt       *vcount;
+  PetscReal      *vn;
+  const PetscReal cmin = PetscCosReal(BOGAZ_MESH_CORNER_DEG * PETSC_PI / 180); /* normals closer than this: a slip vertex */
 
   PetscFunctionBegin;
   PetscCall(PetscMalloc2(s->np, &s->ctype, 2 * s->np, &s->nrm));
@@ -652,7 +653,7 @@ static PetscErrorCode SetUpWallConstraints(SweSolver s)
       s->ctype[i]       = SWE_SLIP;
       s->nrm[2 * i]     = vn[4 * i];
       s->nrm[2 * i + 1] = vn[4 * i + 1];
-    } else if (vcount[i] == 2 && vn[4 * i] * vn[4 * i + 2] + vn[4 * i + 1] * vn[4 * i + 3] > PetscCosReal(BOGAZ_MESH_CORNER_DEG * PETSC_PI / 180)) {
+    } else if (vcount[i] == 2 && vn[4 * i] * vn[4 * i + 2] + vn[4 * i + 1] * vn[4 * i + 3] > cmin) {
       PetscReal nx = vn[4 * i] + vn[4 * i + 2], ny = vn[4 * i + 1] + vn[4 * i + 3], l = PetscSqrtReal(nx * nx + ny * ny);
       s->ctype[i]       = SWE_SLIP;
       s->nrm[2 * i]     = nx / l;
