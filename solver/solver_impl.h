@@ -47,12 +47,14 @@ struct _p_SweSolver {
   Mat        J;
   SNES       snes;
   PetscBool  setup, linearised;
-  PetscReal  shift;         /* TS shift (0 for steady) */
-  PetscBool  transient;     /* time terms present */
-  PetscReal  ptc_dt0;       /* two layers: first pseudo-time step of a steady solve from rest, s */
-  PetscReal  ptc_dt0_warm;  /* two layers: first pseudo-time step of a steady solve from the current state, s */
-  PetscInt   ptc_max_steps; /* two layers: most pseudo-time steps */
-  PetscReal  ptc_du;        /* two layers: velocity change per pseudo-time step that sets the next step, m/s (0: SER) */
+  PetscReal  shift;          /* TS shift (0 for steady) */
+  PetscBool  transient;      /* time terms present */
+  PetscReal  ptc_dt0;        /* two layers: first pseudo-time step of a steady solve from rest, s */
+  PetscReal  ptc_dt0_warm;   /* two layers: first pseudo-time step of a steady solve from the current state, s */
+  PetscInt   ptc_max_steps;  /* two layers: most pseudo-time steps */
+  PetscReal  ptc_du;         /* two layers: velocity change per pseudo-time step that sets the next step, m/s (0: SER) */
+  PetscReal  ptc_h_start;    /* two layers: h_min of the first stage of a march from rest, m (<= h_min: one stage) */
+  PetscReal  ptc_stage_rtol; /* two layers: residual, relative to the residual at rest, that ends a stage before the last */
 
   PetscInt      its, nlu, maxit;
   PetscReal     rtol_ref, atol_user, rtol_user;

@@ -5,6 +5,17 @@
 
 #include <string.h>
 
+/* Two layers from rest, the continuation in h_min (SolveTwoLayerFromRest): each stage divides h_min by the ratio
+   (on the straight test strait, 200 m, delta eta 0.1 m: 41 steps with sqrt 2, 45 with 2); a stage whose h_min is
+   within the slack of the model's is left to the last stage; a first stage that takes more steps than the limit
+   has failed, and so has a later one, the last included, that takes more than the first did (on the Bosphorus at
+   80 m the first takes 21-44 steps, the others 3-9; at delta eta 0.77 m the last stalled at 3e-4 of its residual
+   at rest for 100 steps; at 0.3 m the first, held to 1e-4 instead of -swe_ptc_stage_rtol's 1e-3, stalled at
+   3e-4 and had taken 825 steps when stopped) */
+#define PTC_STAGE_RATIO     PETSC_SQRT2
+#define PTC_STAGE_SLACK     1.05
+#define PTC_STAGE_MAX_STEPS 100
+
 static PetscFunctionList SweFrictionList = NULL, SweColumnList = NULL;
 
 /* The layers that move in a column: two in the two-layer column (named as the scenario files name it), one
@@ -181,11 +192,16 @@ PetscErrorCode SweSolverCreate(MPI_Comm comm, BogazMesh mesh, SweSolver *s)
      steps with 1e4 s, 13, 33, 45 and 24 with 1e3 s (16 to 0.1 m with 1e2 s), against 87-117 each from rest with
      -swe_ptc_dt0, to the same states (4e-8 of each field's largest value) */
   S->ptc_dt0_warm  = 1e4;
-  S->ptc_max_steps = 2000; /* the Bosphorus at 80 m takes 67-277 from rest (delta eta -0.2 to 0.77 m) */
+  S->ptc_max_steps = 2000; /* the Bosphorus at 80 m takes 67-277 from rest in one stage (delta eta -0.2 to 0.77 m) */
   /* m/s: SER held the strait's step at 2 s for hundreds of steps; on the Bosphorus at 80 m, delta eta 0.35 m,
      0.1 took 318 steps, 0.3 117, 0.5 90, 1 75, 2 99 (the same state): a thin lower layer's velocity in the
      deep pockets sets the largest change, and a smaller target follows its sloshing */
   S->ptc_du = 1;
+  /* m and relative residual: on the Bosphorus at 80 m, delta eta 0.35 m, the march from rest took 87 steps in one stage;
+     in stages from 2 m, 36 (from 3 m with 1e-4, 49; each stage to the solve's own tolerance, 61; 1e-4 took 39 and
+     at 0.3 m stalled in the first stage at a residual of 3e-4), to the same state */
+  S->ptc_h_start    = 2;
+  S->ptc_stage_rtol = 1e-3;
   PetscCall(PetscLogEventRegister("SweResidual", PETSC_OBJECT_CLASSID, &S->ev_res));
   PetscCall(PetscLogEventRegister("SweJacobian", PETSC_OBJECT_CLASSID, &S->ev_jac));
   *s = S;
@@ -393,6 +409,11 @@ PetscErrorCode SweSolverSetFromOptions(SweSolver s)
   PetscCall(PetscOptionsReal("-swe_ptc_du",
                              "two-layer: velocity change per pseudo-time step that sets the next step (m/s; 0: switched evolution relaxation)",
                              "SweSolver", s->ptc_du, &s->ptc_du, NULL));
+  PetscCall(PetscOptionsReal(
+    "-swe_ptc_h_start", "two-layer: regularised thickness h_min of the first stage of a steady solve from rest (m; at most -swe_h_min: one stage)",
+    "SweSolver", s->ptc_h_start, &s->ptc_h_start, NULL));
+  PetscCall(PetscOptionsReal("-swe_ptc_stage_rtol", "two-layer: residual relative to the residual at rest that ends each stage but the last",
+                             "SweSolver", s->ptc_stage_rtol, &s->ptc_stage_rtol, NULL));
   PetscOptionsEnd();
   PetscCheck(s->ptc_du >= 0 && PetscIsNormalReal(s->ptc_du + 1), s->comm, PETSC_ERR_ARG_OUTOFRANGE, "-swe_ptc_du %g is not a non-negative speed",
              (double)s->ptc_du);
@@ -401,6 +422,10 @@ PetscErrorCode SweSolverSetFromOptions(SweSolver s)
   PetscCheck(s->ptc_dt0_warm > 0 && PetscIsNormalReal(s->ptc_dt0_warm), s->comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-swe_ptc_dt0_warm %g is not a positive time step", (double)s->ptc_dt0_warm);
   PetscCheck(s->ptc_max_steps > 0, s->comm, PETSC_ERR_ARG_OUTOFRANGE, "-swe_ptc_max_steps %" PetscInt_FMT " is not positive", s->ptc_max_steps);
+  PetscCheck(s->ptc_h_start >= 0 && PetscIsNormalReal(s->ptc_h_start + 1), s->comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-swe_ptc_h_start %g is not a non-negative thickness", (double)s->ptc_h_start);
+  PetscCheck(s->ptc_stage_rtol > 0 && s->ptc_stage_rtol < 1, s->comm, PETSC_ERR_ARG_OUTOFRANGE, "-swe_ptc_stage_rtol %g is not in (0, 1)",
+             (double)s->ptc_stage_rtol);
   PetscFunctionReturn(0);
 }
 
@@ -922,14 +947,17 @@ static PetscErrorCode MaxVelocityChange(SweSolver s, Vec dU, PetscReal *du)
    With -swe_ptc_du > 0 the step follows the state instead: dt is scaled by target / (largest velocity
    change of the step), between 0.5x and 2x, and a step changing a velocity by more than thrice the target
    is retried with dt / 4. SER keeps dt while the residual rises: on the Bosphorus the exchange's slow
-   adjustment (days) held it at 2 s for hundreds of steps. */
-static PetscErrorCode SolveTwoLayerPseudo(SweSolver s, SweGuess guess, PetscInt max_steps, PetscBool *converged)
+   adjustment (days) held it at 2 s for hundreds of steps. *dt is the first step on entry and the step the march
+   would take next on return. A stage of SolveTwoLayerFromRest ends at rtol_stage of the residual at rest instead
+   of the solve's tolerance (rtol_stage = 0). */
+static PetscErrorCode SolveTwoLayerPseudo(SweSolver s, SweGuess guess, PetscReal *dt_io, PetscInt max_steps, PetscReal rtol_stage,
+                                          PetscBool *converged)
 {
   Vec                U0, Z, dU, Fn;
   KSP                ksp;
   KSPConvergedReason kr;
-  const PetscReal    dt0 = guess == SWE_GUESS_CURRENT ? s->ptc_dt0_warm : s->ptc_dt0;
-  PetscReal          ref, fn, fnew, dt = dt0, du = 0;
+  const PetscReal    dt0 = *dt_io;
+  PetscReal          ref, fn, fnew, atol, dt = dt0, du = 0;
   PetscInt           steps = 0, nlu = 0;
   PetscBool          reject;
 
@@ -942,15 +970,15 @@ static PetscErrorCode SolveTwoLayerPseudo(SweSolver s, SweGuess guess, PetscInt 
   PetscCall(VecCopy(s->U, U0));
   s->transient = PETSC_FALSE;
   PetscCall(RestReference(s, Z, &ref)); /* s->F = F(rest) */
-  fn = ref;
+  atol = PetscMax(s->atol_steady, rtol_stage * ref);
+  fn   = ref;
   if (guess != SWE_GUESS_CURRENT) PetscCall(VecCopy(Z, s->U));
   else {
     PetscCall(SweAssemble_Private(s, s->U, NULL, s->F, NULL));
     PetscCall(VecNorm(s->F, NORM_2, &fn));
   }
   PetscCall(SNESGetKSP(s->snes, &ksp));
-  s->nhist = 0;
-  while (fn > s->atol_steady && steps < max_steps && PetscIsNormalReal(dt)) {
+  while (fn > atol && steps < max_steps && PetscIsNormalReal(dt)) {
     s->transient = PETSC_TRUE;
     s->shift     = 1 / dt;
     PetscCall(SweAssemble_Private(s, s->U, NULL, NULL, s->J));
@@ -987,11 +1015,12 @@ static PetscErrorCode SolveTwoLayerPseudo(SweSolver s, SweGuess guess, PetscInt 
     fn = fnew;
     PetscCall(PetscInfo(s->snes, "two-layer pseudo-time step %" PetscInt_FMT ": dt %g s, |F| %g\n", steps, (double)dt, (double)fn));
   }
+  *dt_io     = dt;
   s->its     = steps;
   s->nlu     = nlu;
   s->fnorm   = fn;
   s->fnorm0  = ref;
-  *converged = (PetscBool)(fn <= s->atol_steady);
+  *converged = (PetscBool)(fn <= atol);
   PetscCall(PetscInfo(s->snes, "two-layer steady solve: %s after %" PetscInt_FMT " pseudo-time steps, |F| %g (at rest %g)\n",
                       *converged ? "converged" : "not converged", steps, (double)fn, (double)ref));
   if (!*converged) PetscCall(VecCopy(U0, s->U));
@@ -1002,11 +1031,67 @@ static PetscErrorCode SolveTwoLayerPseudo(SweSolver s, SweGuess guess, PetscInt 
   PetscFunctionReturn(0);
 }
 
+/* Two layers from rest, by continuation in the regularised thickness h_min of a vanishing layer: march to a
+   steady state with h_min = -swe_ptc_h_start (2 m) first, then on from each stage's state with h_min divided by
+   sqrt 2 (PTC_STAGE_RATIO) until the model's own h_min, whose stage alone ends at the solve's tolerance (the
+   others at -swe_ptc_stage_rtol of their residual at rest). From rest, the march's steps go to the lower layer
+   where it thins out: the edge of a layer only h_min thick over a deep bed, where the lower layer's momentum
+   changes by metres a second in a step and the thickness's regularisation switches the layer's pressure
+   gradient from the interface's slope to the bed's. A wider regularisation smooths that edge (on the
+   Bosphorus at 80 m, delta eta 0.35 m: 87 steps with h_min 0.5 m, 50 with 1 m, 25 with 2 m), and each further
+   stage starts near its steady state, with the step the stage before would have taken next (at least
+   -swe_ptc_dt0_warm): in all 36 steps there. The last stage solves the model's own equations, so the state is
+   the one a single march from rest reaches (where the steady state is unique). A stage that fails, the last
+   one too, gives the march back to a single stage from rest (at 0.6 m the stage at 0.71 m fails, and so does
+   the last stage from the state at 1 m). max_steps counts every stage's steps. */
+static PetscErrorCode SolveTwoLayerFromRest(SweSolver s, SweGuess guess, PetscInt max_steps, PetscBool *converged)
+{
+  const PetscReal hmin  = s->par.h_min;
+  PetscInt        steps = 0, nlu = 0, limit = PTC_STAGE_MAX_STEPS;
+  PetscReal       dt     = s->ptc_dt0;
+  PetscBool       staged = PETSC_FALSE, ok = PETSC_TRUE;
+
+  PetscFunctionBegin;
+  for (PetscReal h = s->ptc_h_start; ok && h > PTC_STAGE_SLACK * hmin; h /= PTC_STAGE_RATIO) {
+    s->par.h_min = h;
+    if (staged) dt = PetscMax(dt, s->ptc_dt0_warm);
+    PetscCall(SolveTwoLayerPseudo(s, staged ? SWE_GUESS_CURRENT : guess, &dt, PetscMin(limit, max_steps - steps), s->ptc_stage_rtol, &ok));
+    s->par.h_min = hmin;
+    if (!staged) limit = s->its; /* every later stage, the last too, gets at most the first one's steps */
+    steps += s->its;
+    nlu += s->nlu;
+    staged = PETSC_TRUE;
+    if (!ok)
+      PetscCall(PetscInfo(s->snes, "two-layer stage with h_min %g m failed after %" PetscInt_FMT " steps: one stage from rest\n", (double)h, s->its));
+  }
+  *converged = PETSC_FALSE;
+  if (staged && ok) { /* the model's h_min from the stages' state */
+    dt = PetscMax(dt, s->ptc_dt0_warm);
+    PetscCall(SolveTwoLayerPseudo(s, SWE_GUESS_CURRENT, &dt, PetscMin(limit, max_steps - steps), 0, converged));
+    steps += s->its;
+    nlu += s->nlu;
+    if (!*converged) PetscCall(PetscInfo(s->snes, "two-layer last stage failed after %" PetscInt_FMT " steps: one stage from rest\n", s->its));
+  }
+  if (!*converged) {
+    dt = s->ptc_dt0;
+    PetscCall(SolveTwoLayerPseudo(s, guess, &dt, max_steps - steps, 0, converged));
+    steps += s->its;
+    nlu += s->nlu;
+  }
+  s->its = steps;
+  s->nlu = nlu;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode SweSolveSteadyWithin_Private(SweSolver s, SweGuess guess, PetscInt max_steps, PetscBool *converged)
 {
+  PetscReal dt = s->ptc_dt0_warm;
+
   PetscFunctionBegin;
   PetscCall(SweSolverSetUp(s));
-  if (s->nl == 2) PetscCall(SolveTwoLayerPseudo(s, guess, PetscMin(max_steps, s->ptc_max_steps), converged));
+  s->nhist = 0;
+  if (s->nl == 2 && guess != SWE_GUESS_CURRENT) PetscCall(SolveTwoLayerFromRest(s, guess, PetscMin(max_steps, s->ptc_max_steps), converged));
+  else if (s->nl == 2) PetscCall(SolveTwoLayerPseudo(s, guess, &dt, PetscMin(max_steps, s->ptc_max_steps), 0, converged));
   else PetscCall(SolveSteadyOnce(s, guess, converged));
   PetscFunctionReturn(0);
 }

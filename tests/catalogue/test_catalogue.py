@@ -221,6 +221,10 @@ with tempfile.TemporaryDirectory() as tmp:
          "open-north basin's upper water (-swe_rho_basin_north), 1000. kg/m^3, must lie between", H5)
     case("swe-solve", "warm first pseudo-time step not positive", S + ["--column", "two-layer", "-swe_ptc_dt0_warm", "0", "--out", "out.h5"],
          "-swe_ptc_dt0_warm 0. is not a positive time step", H5)
+    case("swe-solve", "first stage's thickness negative", S + ["--column", "two-layer", "-swe_ptc_h_start", "-1", "--out", "out.h5"],
+         "-swe_ptc_h_start -1. is not a non-negative thickness", H5)
+    case("swe-solve", "stage tolerance not below 1", S + ["--column", "two-layer", "-swe_ptc_stage_rtol", "1", "--out", "out.h5"],
+         "-swe_ptc_stage_rtol 1. is not in (0, 1)", H5)
     case("swe-solve", "lower-layer density sweep with one layer", S + ["--rho-lower", "1027,1028", "--out", "out.h5"],
          "--rho-lower is a density of the two-layer column", H5)
     case("swe-solve", "non-numeric lower-layer density", S + ["--column", "two-layer", "--rho-lower", "1027,heavy", "--out", "out.h5"],

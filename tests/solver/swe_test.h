@@ -131,9 +131,10 @@ static inline PetscReal SweTestOrder(PetscInt m, const PetscReal h[], const Pets
 /* The two-layer channel tests verify the discretisation against theories that have neither of the strait's
    regularisations (the shear drag beyond the hyperbolicity limit, a vanished lower layer's velocity drawn to
    rest) and basins of two densities only (whatever a strait's basins' upper water is, `-swe_rho_basin_south`),
-   with the pseudo-time step set by switched evolution relaxation that their figures were
-   measured with: the solver's defaults for the strait are set off here, before its options (which can set
-   them again). */
+   with the pseudo-time step set by switched evolution relaxation and the march from rest in one stage that
+   their figures were measured with (the frictionless lock exchange's steady state is not unique, so its
+   march's path matters): the solver's defaults for the strait are set off here, before its options (which
+   can set them again). */
 static inline void SweTestPlainTwoLayer(SweSolver s)
 {
   s->par.shear_cf        = 0;
@@ -141,6 +142,7 @@ static inline void SweTestPlainTwoLayer(SweSolver s)
   s->par.rho_basin_north = 0; /* two-density basins (the upper layer's own water above the interface), as the theories have */
   s->par.rho_basin_south = 0;
   s->ptc_du              = 0;
+  s->ptc_h_start         = 0;
   s->ptc_max_steps       = 400;
 }
 

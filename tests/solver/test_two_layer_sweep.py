@@ -4,16 +4,18 @@
 
 On the synthetic straight strait (tests/straight_strait.py, 200 m mesh), delta eta 0.1, 0.12 and 0.35 m:
 - each scenario of the default sweep (each from its neighbour's state) is the state reached from rest;
-- the 0.02 m step to 0.12 m takes fewer pseudo-time steps than the march from rest (measured 16 against 23);
+- the 0.02 m step to 0.12 m takes fewer pseudo-time steps than the march from rest (measured 16 against 40);
 - no scenario's final march takes more steps than the one from rest (a neighbour's march is held to the steps
   of the last march from rest, then the scenario is marched from rest);
 - a neighbour's march that cannot converge within them (a first step of 1 ms) falls back to the march from rest,
-  which then gives the same steps and state as the sweep from rest.
+  which then gives the same steps and state as the sweep from rest;
+- the march from rest in stages of h_min (the default) reaches the state of the march in one stage
+  (-swe_ptc_h_start 0), in five marches whose steps newton_iterations counts.
 A sweep in the lower layer's density too (--rho-lower 1028,1027: solved in increasing order), 0.1 and 0.35 m:
 - its scenarios are named by both, carry their density, and are the states reached from rest, the 1028 ones
   also those of the sweep at the default density (1028);
 - each scenario at 1028 starts from the state at 1027 at its delta eta, in fewer steps than from rest
-  (measured 12 against 23 at 0.1 m);
+  (measured 12 against 39 at 0.1 m);
 - a delta eta is then ambiguous: examples/two_layer_sections.py refuses it naming the scenarios, and takes a name;
 - bad densities are refused before anything is written: with one layer, below the upper layer's 1012, given
   twice (-swe_rho_lower), several for an event.
@@ -89,6 +91,21 @@ with tempfile.TemporaryDirectory() as tmp:
         same(slow["deta_+0.120"][0], rest["deta_+0.120"][0], "0.12 m after the fallback, against rest")
         bt.expect(slow["deta_+0.120"][1] == rest["deta_+0.120"][1],
                   f"0.12 m after the fallback: {slow['deta_+0.120'][1]} steps, rest's march took {rest['deta_+0.120'][1]}")
+
+    # the march from rest in stages of h_min (the default: 2, 1.41, 1 and 0.71 m, then the model's 0.5 m) against one stage
+    # (-swe_ptc_h_start 0): the same state, every stage's steps counted (on this strait the stages take more steps,
+    # measured 39 against 23 at 0.1 m; on the Bosphorus fewer, README "Two-layer currents")
+    one, olog = sweep(tmp, "one-stage", "0.1", "-swe_ptc_h_start", "0", "-info", ":snes")
+    staged, slog = sweep(tmp, "staged", "0.1", "-info", ":snes")
+    marches = {}
+    for name, log in (("one stage", olog), ("stages", slog)):
+        marches[name] = [int(w.split("after ")[1].split()[0]) for w in log.splitlines() if "two-layer steady solve: converged after" in w]
+    bt.expect(len(marches["one stage"]) == 1 and len(marches["stages"]) == 5,
+              f"marches from rest: {marches['one stage']} in one stage, {marches['stages']} in stages (want 1 and 5, -info)")
+    if "deta_+0.100" in one and "deta_+0.100" in staged:
+        same(staged["deta_+0.100"][0], one["deta_+0.100"][0], "0.1 m in stages against one stage")
+        bt.expect(staged["deta_+0.100"][1] == sum(marches["stages"]) and one["deta_+0.100"][1] == sum(marches["one stage"]),
+                  f"newton_iterations {staged['deta_+0.100'][1]} and {one['deta_+0.100'][1]}: every stage's steps {marches}")
 
     # the sweep in the lower layer's density
     RHO = "1028,1027"

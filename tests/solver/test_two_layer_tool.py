@@ -21,12 +21,13 @@ import straight_strait as ss  # noqa: E402
 h5py, np = bt.h5py_numpy()
 
 LOWER = ["u_lower", "v_lower", "u_lower_edge", "v_lower_edge", "interface"]
-# How near the event's upper flux comes to the steady state's 3 h after its ramp ends (measured 2.3 % above it, 2.4 %
-# before the critical thickness was smoothed: the exchange adjusts over about a day)
+# How near the event's upper flux comes to the steady state's 3 h after its ramp ends (measured 2.41 % above it; 2.3 %
+# from the start a march from rest in one stage reached, 3e-8 apart, and 2.4 % before the critical thickness was
+# smoothed: the exchange adjusts over about a day)
 EVENT_APPROACH = 0.05
 # The event runs on to 26 h, past where its Newton solves stalled (25.5 h, at the open-south end where both layers
 # left near critical, before the critical thickness was smoothed there: README "Two-layer events"); then its upper
-# flux is within this of the steady state (measured 0.63 % above it)
+# flux is within this of the steady state (measured 0.67 % above it; 0.63 % from the one-stage march's start)
 EVENT_END_S = 93600.0
 EVENT_SETTLED = 0.02
 SECTIONS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples", "two_layer_sections.py")
