@@ -311,11 +311,67 @@ static void Element(SweSolver s, PetscInt t, const PetscScalar *X, const PetscSc
   WallRows(s, &E, Re, Je);
 }
 
+/* The element unknowns' dofs of triangle t (ne of them: one layer's or two layers'), in the element routines'
+   order. */
+static void ElementDofs(SweSolver s, PetscInt t, const PetscScalar *x, PetscInt idx[2 * NE])
+{
+  PetscReal Re[2 * NE];
+
+  if (s->nl == 1) Element(s, t, x, NULL, idx, Re, NULL);
+  else SweElementTwoLayer_Private(s, t, x, NULL, idx, Re, NULL);
+}
+
+PetscInt SweElementEntries_Private(PetscInt nl) { return nl * NE * nl * NE; }
+
+/* One rank: the position in J's value array of every entry of every element's matrix (row-major, as the
+   element routines fill it), found once the pattern is fixed (SetUpJacobian), so that an assembly adds each
+   element's block in place instead of searching each entry's row for its column (MatSetValues). Measured on
+   the Bosphorus at 80 m: a Jacobian took 0.38-0.46 s with two layers and 0.092 s with one, and 0.24-0.28 s
+   and 0.047 s with its blocks added in place. On many ranks (a row may be another rank's) J is assembled by
+   MatSetValues. */
+PetscErrorCode SweJacobianPositions_Private(SweSolver s)
+{
+  const PetscInt    *ia, *ja, ne = s->nl * NE, nee = SweElementEntries_Private(s->nl);
+  const PetscScalar *x;
+  PetscInt           n, idx[2 * NE];
+  PetscBool          seq, done;
+
+  PetscFunctionBegin;
+  PetscCall(PetscFree(s->jpos));
+  PetscCall(PetscObjectTypeCompare((PetscObject)s->J, MATSEQAIJ, &seq));
+  if (!seq) PetscFunctionReturn(0);
+  PetscCall(MatGetRowIJ(s->J, 0, PETSC_FALSE, PETSC_FALSE, &n, &ia, &ja, &done));
+  PetscCheck(done, PETSC_COMM_SELF, PETSC_ERR_PLIB, "the Jacobian's rows could not be read");
+  PetscCall(PetscMalloc1((size_t)(s->tend - s->tstart) * nee, &s->jpos));
+  PetscCall(VecGetArrayRead(s->Uall, &x));
+  for (PetscInt t = s->tstart; t < s->tend; t++) {
+    PetscInt *pos = &s->jpos[(size_t)(t - s->tstart) * nee];
+    ElementDofs(s, t, x, idx);
+    for (PetscInt i = 0; i < ne; i++)
+      for (PetscInt j = 0; j < ne; j++) {
+        PetscInt r = idx[i], lo = ia[r], hi = ia[r + 1] - 1;
+        while (lo < hi) { /* the row's columns are in ascending order */
+          PetscInt mid = (lo + hi) / 2;
+          if (ja[mid] < idx[j]) lo = mid + 1;
+          else hi = mid;
+        }
+        PetscCheck(ja[lo] == idx[j], PETSC_COMM_SELF, PETSC_ERR_PLIB, "entry (%" PetscInt_FMT ", %" PetscInt_FMT ") is not in the Jacobian's pattern",
+                   r, idx[j]);
+        pos[i * ne + j] = lo;
+      }
+  }
+  PetscCall(VecRestoreArrayRead(s->Uall, &x));
+  PetscCall(MatRestoreRowIJ(s->J, 0, PETSC_FALSE, PETSC_FALSE, &n, &ia, &ja, &done));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode SweAssemble_Private(SweSolver s, Vec X, Vec Xdot, Vec F, Mat J)
 {
   const PetscScalar *x, *xd = NULL;
   PetscInt           idx[2 * NE], sidx[2 * NE], perm[2 * NE];
   PetscReal          Re[2 * NE], *Je = NULL, *Js = NULL;
+  PetscScalar       *jv    = NULL; /* J's values, where each element's block is added in place (s->jpos) */
+  const PetscBool    place = (PetscBool)(J && J == s->J && s->jpos);
 
   PetscFunctionBegin;
   PetscCall(PetscLogEventBegin(J ? s->ev_jac : s->ev_res, 0, 0, 0, 0));
@@ -329,13 +385,17 @@ PetscErrorCode SweAssemble_Private(SweSolver s, Vec X, Vec Xdot, Vec F, Mat J)
   PetscCall(VecGetArrayRead(s->Uall, &x));
   if (F) PetscCall(VecZeroEntries(F));
   if (J) PetscCall(MatZeroEntries(J));
+  if (place) PetscCall(MatSeqAIJGetArray(J, &jv));
   if (J) PetscCall(PetscMalloc2(4 * NE * NE, &Je, 4 * NE * NE, &Js));
   for (PetscInt t = s->tstart; t < s->tend; t++) {
     PetscInt ne = s->nl * NE;
     if (s->nl == 1) Element(s, t, x, xd, idx, Re, Je);
     else SweElementTwoLayer_Private(s, t, x, xd, idx, Re, Je);
     if (F) PetscCall(VecSetValues(F, ne, idx, Re, ADD_VALUES));
-    if (J) { /* in ascending column order, where the matrix's row search is fastest */
+    if (place) {
+      const PetscInt *pos = &s->jpos[(size_t)(t - s->tstart) * ne * ne];
+      for (PetscInt k = 0; k < ne * ne; k++) jv[pos[k]] += Je[k];
+    } else if (J) { /* in ascending column order, where the matrix's row search is fastest */
       for (PetscInt i = 0; i < ne; i++) perm[i] = i;
       PetscCall(PetscSortIntWithPermutation(ne, idx, perm));
       for (PetscInt i = 0; i < ne; i++) {
@@ -345,6 +405,7 @@ PetscErrorCode SweAssemble_Private(SweSolver s, Vec X, Vec Xdot, Vec F, Mat J)
       PetscCall(MatSetValues(J, ne, sidx, ne, sidx, Js, ADD_VALUES));
     }
   }
+  if (place) PetscCall(MatSeqAIJRestoreArray(J, &jv));
   if (J) PetscCall(PetscFree2(Je, Js));
   /* wall constraints u.n = 0 (slip) or u = 0 (sharp corners) of every layer, on the rank owning the row */
   for (PetscInt pl = 0; pl < s->nl * s->np; pl++) {

@@ -45,6 +45,7 @@ struct _p_SweSolver {
   Vec        U, F, Uall, Udotall;
   VecScatter toall;
   Mat        J;
+  PetscInt  *jpos; /* one rank: where each entry of every element's matrix sits in J's values (SweJacobianPositions_Private), or NULL */
   SNES       snes;
   PetscBool  setup, linearised;
   PetscReal  shift;          /* TS shift (0 for steady) */
@@ -85,6 +86,9 @@ static inline PetscReal SweLayerThickness(PetscReal hmin, PetscReal d)
 }
 
 PetscErrorCode SweAssemble_Private(SweSolver s, Vec X, Vec Xdot, Vec F, Mat J);
+PetscErrorCode SweJacobianPositions_Private(SweSolver s);
+/* Entries of an element's matrix with nl layers. */
+PetscInt SweElementEntries_Private(PetscInt nl);
 /* Two-layer element (assemble_two.c): residual Re[30] and Jacobian Je[30 x 30] of triangle t, unknowns
    ordered (u1, v1, u2, v2) per P2 node, then eta, then zeta per vertex; global indices in idx. */
 void SweElementTwoLayer_Private(SweSolver s, PetscInt t, const PetscScalar *X, const PetscScalar *Xd, PetscInt idx[], PetscReal Re[], PetscReal *Je);

@@ -221,6 +221,7 @@ PetscErrorCode SweSolverDestroy(SweSolver *s)
   PetscCall(VecDestroy(&(*s)->Udotall));
   PetscCall(VecScatterDestroy(&(*s)->toall));
   PetscCall(MatDestroy(&(*s)->J));
+  PetscCall(PetscFree((*s)->jpos));
   PetscCall(SNESDestroy(&(*s)->snes));
   PetscCall(PetscFree(*s));
   PetscFunctionReturn(0);
@@ -783,6 +784,7 @@ static PetscErrorCode SetUpJacobian(SweSolver s)
   /* fix the pattern once, with explicit zeros where a row has no coupling, so every later factorisation
      reuses the symbolic analysis */
   PetscCall(SweAssemble_Private(s, s->U, NULL, NULL, s->J));
+  PetscCall(SweJacobianPositions_Private(s));
   {
     MatInfo info;
     PetscCall(MatGetInfo(s->J, MAT_GLOBAL_SUM, &info));
@@ -1227,6 +1229,9 @@ PetscErrorCode SweSolverEstimateMemory(SweSolver s, PetscReal nv, PetscReal ne, 
        (80, 40 and 20 m; UMFPACK's LU took 3.73 GB at 20 m);
      - two layers, 420 ndof^1.2 bytes: 176 MB at 34,198 unknowns, 359 MB at 76,360, 1.32 GB at 270,052
        (150, 80 and 40 m, three pseudo-time steps; about UMFPACK's there).
+     On one rank the Jacobian's element positions (SweJacobianPositions_Private) come on top: a PetscInt per
+     entry of every triangle's element matrix (ne - nv triangles; measured at 80 m, +7 MB for one layer and
+     +28 MB for two).
      A transient run keeps every output level (u, v, eta, north_going on the nodes, u, v on the edges;
      with two layers also the lower layer's u, v, zeta on the nodes and u, v on the edges) until the
      event is committed. */
@@ -1236,5 +1241,6 @@ PetscErrorCode SweSolverEstimateMemory(SweSolver s, PetscReal nv, PetscReal ne, 
   PetscFunctionBegin;
   if (unknowns) *unknowns = ndof;
   *bytes = 64e6 + (nl == 1 ? 250 : 420) * PetscPowReal(ndof, 1.2) + nlevels * level * sizeof(PetscReal);
+  if (s->size == 1) *bytes += PetscMax(ne - nv, 0) * SweElementEntries_Private(nl) * sizeof(PetscInt);
   PetscFunctionReturn(0);
 }

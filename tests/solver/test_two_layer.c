@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Two-layer column: the Jacobian against central differences, a manufactured solution's orders (P2 velocity 3, P1 eta and zeta 2), and its
+/* Two-layer column: the Jacobian against central differences (and, assembled in place, against MatSetValues's, one layer too), a manufactured solution's orders (P2 velocity 3, P1 eta and zeta 2), and its
    scenario file (the lower layer captured and read back exactly). */
 #include "bogaz_test.h"
 #include "swe_test.h"
@@ -15,6 +15,57 @@ static PetscReal SlopedDepth(PetscReal x, PetscReal y, void *ctx)
 {
   (void)ctx;
   return 20 + 0.002 * x + 2 * PetscSinReal(y / 150);
+}
+
+/* On one rank the Jacobian's element blocks are added in place (SweJacobianPositions_Private): the matrix
+   assembled so at X equals the one MatSetValues assembles (into another matrix of the same pattern),
+   entry for entry, since both add the same blocks in the same order. */
+static PetscErrorCode CheckInPlace(SweSolver s, Vec X, const char *what)
+{
+  Mat       J2;
+  PetscReal d, ref;
+
+  PetscFunctionBegin;
+  EXPECT(s->size > 1 || s->jpos, "%s: the one-rank Jacobian has no element positions", what);
+  PetscCall(MatDuplicate(s->J, MAT_DO_NOT_COPY_VALUES, &J2));
+  PetscCall(SweAssemble_Private(s, X, NULL, NULL, s->J));
+  PetscCall(SweAssemble_Private(s, X, NULL, NULL, J2));
+  PetscCall(MatNorm(s->J, NORM_FROBENIUS, &ref));
+  PetscCall(MatAXPY(J2, -1, s->J, SAME_NONZERO_PATTERN));
+  PetscCall(MatNorm(J2, NORM_FROBENIUS, &d));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s Jacobian added in place against MatSetValues's: |difference| %g of %.3e\n", what, (double)d, (double)ref));
+  EXPECT(d == 0 && ref > 0, "%s: the Jacobian added in place differs from MatSetValues's by %g (of %g)", what, (double)d, (double)ref);
+  PetscCall(MatDestroy(&J2));
+  PetscFunctionReturn(0);
+}
+
+/* CheckInPlace for the single layer, at a state moved from rest at random. */
+static PetscErrorCode CheckInPlaceSingle(void)
+{
+  BogazMesh   mesh;
+  SweSolver   s;
+  Vec         X, dX;
+  PetscRandom rnd;
+
+  PetscFunctionBegin;
+  PetscCall(ChannelMeshJitter(2000, 600, 8, 3, NULL, SlopedDepth, NULL, 0.2, &mesh));
+  PetscCall(SweSolverCreate(PETSC_COMM_WORLD, mesh, &s));
+  PetscCall(SweSolverSetDeltaEta(s, 0.2, 0));
+  PetscCall(SweSolverSetUp(s));
+  PetscCall(VecDuplicate(s->U, &X));
+  PetscCall(VecDuplicate(s->U, &dX));
+  PetscCall(SweRestState_Private(s, X));
+  PetscCall(PetscRandomCreate(PETSC_COMM_WORLD, &rnd));
+  PetscCall(PetscRandomSetInterval(rnd, -0.5, 0.5));
+  PetscCall(VecSetRandom(dX, rnd));
+  PetscCall(VecAXPY(X, 1, dX));
+  PetscCall(CheckInPlace(s, X, "single-layer"));
+  PetscCall(PetscRandomDestroy(&rnd));
+  PetscCall(VecDestroy(&X));
+  PetscCall(VecDestroy(&dX));
+  PetscCall(SweSolverDestroy(&s));
+  PetscCall(BogazMeshDestroy(&mesh));
+  PetscFunctionReturn(0);
 }
 
 /* Each layer's continuity rows at the state X sum to the row scale times its outflow through the open ends, as
@@ -139,6 +190,7 @@ static PetscErrorCode CheckJacobian(PetscBool extra)
            (double)fs, (double)fv, (double)fk, (double)fz, (double)f);
   }
   PetscCall(CheckBudget(s, X, Fp, what));
+  PetscCall(CheckInPlace(s, X, "two-layer"));
   PetscCall(VecSetRandom(dX, rnd));
   PetscCall(SweAssemble_Private(s, X, NULL, NULL, s->J));
   PetscCall(MatMult(s->J, dX, Jd));
@@ -428,6 +480,7 @@ static PetscErrorCode Run(void)
   PetscFunctionBegin;
   PetscCall(CheckJacobian(PETSC_FALSE));
   PetscCall(CheckJacobian(PETSC_TRUE));
+  PetscCall(CheckInPlaceSingle());
   PetscCall(ScenarioFile());
   PetscCall(MMS());
   PetscFunctionReturn(0);
