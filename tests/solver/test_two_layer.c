@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Two-layer column: the Jacobian against central differences (and, assembled in place, against MatSetValues's, one layer too), a manufactured solution's orders (P2 velocity 3, P1 eta and zeta 2), and its
-   scenario file (the lower layer captured and read back exactly). */
+/* Two-layer column: the Jacobian against central differences (and, assembled in place, against MatSetValues's, one layer too), a manufactured
+   solution's orders (P2 velocity 3, P1 eta and zeta 2), and its scenario file (the lower layer captured and read back exactly). */
 #include "bogaz_test.h"
 #include "swe_test.h"
 #include "solver_impl.h"
@@ -33,7 +33,8 @@ static PetscErrorCode CheckInPlace(SweSolver s, Vec X, const char *what)
   PetscCall(MatNorm(s->J, NORM_FROBENIUS, &ref));
   PetscCall(MatAXPY(J2, -1, s->J, SAME_NONZERO_PATTERN));
   PetscCall(MatNorm(J2, NORM_FROBENIUS, &d));
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s Jacobian added in place against MatSetValues's: |difference| %g of %.3e\n", what, (double)d, (double)ref));
+  PetscCall(
+    PetscPrintf(PETSC_COMM_WORLD, "%s Jacobian added in place against MatSetValues's: |difference| %g of %.3e\n", what, (double)d, (double)ref));
   EXPECT(d == 0 && ref > 0, "%s: the Jacobian added in place differs from MatSetValues's by %g (of %g)", what, (double)d, (double)ref);
   PetscCall(MatDestroy(&J2));
   PetscFunctionReturn(0);
