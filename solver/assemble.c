@@ -4,11 +4,6 @@
 
 #define NE 15 /* element unknowns: 6 P2 nodes x (u, v), 3 P1 eta */
 
-/* Regularisation of |u| so that the friction Jacobian is defined at rest, m/s. */
-#define SPEED_EPS 1e-8
-/* Width of the smoothed inflow indicator on open boundaries, m/s. */
-#define INFLOW_EPS 1e-2
-
 /* Exact-solution forcing at a point: momentum body force Fm (m/s^2) and continuity source S (m/s). */
 static void ExactForcing(SweSolver s, PetscReal x, PetscReal y, PetscReal h, const PetscReal gh[2], PetscReal Fm[2], PetscReal *S)
 {
@@ -17,7 +12,7 @@ static void ExactForcing(SweSolver s, PetscReal x, PetscReal y, PetscReal h, con
 
   s->exact(x, y, s->exact_ctx, u, gu, lap, &eta, ge);
   s->column(p, h, eta, &H, &dHe, &dHh);
-  sp = PetscSqrtReal(u[0] * u[0] + u[1] * u[1] + SPEED_EPS * SPEED_EPS);
+  sp = PetscSqrtReal(u[0] * u[0] + u[1] * u[1] + SWE_SPEED_EPS * SWE_SPEED_EPS);
   s->friction(p, sp, H, &k, &dks, &dkH);
   w[0] = s->tau[0] / (p->rho * H);
   w[1] = s->tau[1] / (p->rho * H);
@@ -123,7 +118,7 @@ static void InteriorPoint(SweSolver s, const Elem *E, const PetscReal l[3], Poin
     P->dks = 0;
     P->sp  = p->u_ref;
   } else {
-    P->sp = PetscSqrtReal(P->u[0] * P->u[0] + P->u[1] * P->u[1] + SPEED_EPS * SPEED_EPS);
+    P->sp = PetscSqrtReal(P->u[0] * P->u[0] + P->u[1] * P->u[1] + SWE_SPEED_EPS * SWE_SPEED_EPS);
     s->friction(p, P->sp, P->H, &P->k, &P->dks, &P->dkH);
   }
   P->w[0] = s->tau[0] / (p->rho * P->H);
@@ -198,12 +193,12 @@ static void ElementInterior(SweSolver s, const Elem *E, PetscReal Re[NE], PetscR
 /* Inflow from a sea at rest: the prescribed level is the total head, eta + |u|^2/(2g) = eta_bc
    (Bernoulli up to the entrance); static level on outflow (exit loss). It also removes the kinetic
    energy the advection term would inject through an inflow boundary. The inflow indicator is
-   smoothed over INFLOW_EPS so that the Jacobian is continuous. At a point (x, y) of weight W of an
+   smoothed over SWE_INFLOW_EPS so that the Jacobian is continuous. At a point (x, y) of weight W of an
    open edge with outward normal n. */
 static void InflowHead(SweSolver s, const PetscReal phi[6], const PetscReal u[2], const PetscReal n[2], PetscReal un, PetscReal x, PetscReal y,
                        PetscReal W, PetscReal Re[NE], PetscReal *Je)
 {
-  PetscReal th = PetscTanhReal(un / INFLOW_EPS), sin_ = 0.5 * (1 - th), dsin = -0.5 * (1 - th * th) / INFLOW_EPS,
+  PetscReal th = PetscTanhReal(un / SWE_INFLOW_EPS), sin_ = 0.5 * (1 - th), dsin = -0.5 * (1 - th * th) / SWE_INFLOW_EPS,
             q2   = 0.5 * (u[0] * u[0] + u[1] * u[1]);
   PetscReal head = sin_ * q2;
 
@@ -211,7 +206,7 @@ static void InflowHead(SweSolver s, const PetscReal phi[6], const PetscReal u[2]
     /* manufactured solution: subtract the exact solution's own head term, keeping consistency */
     PetscReal ue[2], gu[4], lap[2], ee, ge[2], the;
     s->exact(x, y, s->exact_ctx, ue, gu, lap, &ee, ge);
-    the = PetscTanhReal((ue[0] * n[0] + ue[1] * n[1]) / INFLOW_EPS);
+    the = PetscTanhReal((ue[0] * n[0] + ue[1] * n[1]) / SWE_INFLOW_EPS);
     head -= 0.5 * (1 - the) * 0.5 * (ue[0] * ue[0] + ue[1] * ue[1]);
   }
   for (PetscInt a = 0; a < 6; a++)

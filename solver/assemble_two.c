@@ -5,10 +5,6 @@
 #include <complex.h>
 
 #define N2 30 /* element unknowns: 6 P2 nodes x (u1, v1, u2, v2), then 3 eta, then 3 zeta */
-/* Regularisation of |u| so that the friction Jacobian is defined at rest, m/s (as assemble.c). */
-#define SPEED_EPS 1e-8
-/* Width of the smoothed inflow indicator on open boundaries, m/s (as assemble.c). */
-#define INFLOW_EPS 1e-2
 /* Complex-step size: the derivative of an analytic point function f is Im f(x + i h) / h, exact to
    rounding for any h this small (no subtraction; Squire & Trapp 1998, SIAM Review 40). */
 #define CSTEP 1e-30
@@ -73,9 +69,9 @@ static void InteriorPhysics(SweSolver s, const Fixed *P, const Cx w[6], PetscBoo
 
   if (lin) sp1 = sp2 = spi = p->u_ref;
   else {
-    sp1 = csqrt(w[0] * w[0] + w[1] * w[1] + SPEED_EPS * SPEED_EPS);
-    sp2 = csqrt(w[2] * w[2] + w[3] * w[3] + SPEED_EPS * SPEED_EPS);
-    spi = csqrt(d[0] * d[0] + d[1] * d[1] + SPEED_EPS * SPEED_EPS);
+    sp1 = csqrt(w[0] * w[0] + w[1] * w[1] + SWE_SPEED_EPS * SWE_SPEED_EPS);
+    sp2 = csqrt(w[2] * w[2] + w[3] * w[3] + SWE_SPEED_EPS * SWE_SPEED_EPS);
+    spi = csqrt(d[0] * d[0] + d[1] * d[1] + SWE_SPEED_EPS * SWE_SPEED_EPS);
   }
   k1 = FrictionC(s, sp1, h1);
   k2 = FrictionC(s, sp2, h2);
@@ -250,7 +246,7 @@ static void BoundaryPhysics(SweSolver s, PetscReal h, const PetscReal n[2], Pets
 
   for (PetscInt L = 0; L < 2; L++) {
     un[L]   = w[2 * L] * n[0] + w[2 * L + 1] * n[1];
-    sin_[L] = 0.5 * (1 - ctanh(un[L] / INFLOW_EPS));
+    sin_[L] = 0.5 * (1 - ctanh(un[L] / SWE_INFLOW_EPS));
     head[L] = sin_[L];
   }
   Cx eb = ebc, on = 0;
@@ -501,7 +497,7 @@ static void EdgePoint2(SweSolver s, const Elem2 *E, PetscInt kk, PetscInt tag, P
     ctx->denser_top = PETSC_FALSE;
     for (PetscInt L = 0; L < 2; L++) {
       PetscReal un = ue[2 * L] * ctx->n[0] + ue[2 * L + 1] * ctx->n[1];
-      ctx->hx[L]   = ctx->adv_on ? 0.5 * (1 - PetscTanhReal(un / INFLOW_EPS)) * 0.5 * (ue[2 * L] * ue[2 * L] + ue[2 * L + 1] * ue[2 * L + 1]) : 0;
+      ctx->hx[L]   = ctx->adv_on ? 0.5 * (1 - PetscTanhReal(un / SWE_INFLOW_EPS)) * 0.5 * (ue[2 * L] * ue[2 * L] + ue[2 * L + 1] * ue[2 * L + 1]) : 0;
     }
   } else {
     /* the basin's interface, within its water column at this point: at the bottom where the basin's

@@ -9,6 +9,10 @@
 typedef void (*SweFrictionFn)(const SweParams *p, PetscReal s, PetscReal H, PetscReal *k, PetscReal *dk_ds, PetscReal *dk_dH);
 /* Water column H(h, eta) and its derivatives. */
 typedef void (*SweColumnFn)(const SweParams *p, PetscReal h, PetscReal eta, PetscReal *H, PetscReal *dH_deta, PetscReal *dH_dh);
+/* Regularisation of |u| so that the friction Jacobian is defined at rest, m/s (both column models). */
+#define SWE_SPEED_EPS 1e-8
+/* Width of the smoothed inflow indicator on open boundaries, m/s (both column models). */
+#define SWE_INFLOW_EPS 1e-2
 /* The discretisation, P2-P1 Taylor-Hood, as scenario files name it. */
 #define SWE_DISCRETISATION "p2p1"
 
